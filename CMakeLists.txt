@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+project(tessera VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: tessera is a renderer, its users want speed.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TESSERA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TESSERA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TESSERA_BUILD_APPS "Build the command-line tools" ON)
+option(TESSERA_WERROR "Treat warnings as errors" OFF)
+set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH
+    "Folder of the shared test meshes (bunny, igea, spot, ...)")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TesseraWarnings)
+include(TesseraIsa)
+
+if(TESSERA_SANITIZE)
+  add_compile_options(-fsanitize=${TESSERA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TESSERA_SANITIZE})
+endif()
+
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(simd)
+add_subdirectory(engine)
+add_subdirectory(engine/scene)
+
+if(TESSERA_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(TESSERA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+find_package(OpenImageIO REQUIRED)
+add_subdirectory(dump)

@@ -1,0 +1,22 @@
+# One source, compiled once per instruction set, each copy in its own
+# namespace (tessera::detail::isa_scalar / isa_sse4 / isa_avx2), chosen at
+# run time through a function table (see engine/src/core/kernels.h).
+# Files named *.isa.cpp are compiled this way.
+set(TESSERA_ISAS scalar sse4 avx2)
+set(TESSERA_ISA_FLAGS_scalar "")
+set(TESSERA_ISA_FLAGS_sse4 -msse4.1 -msse4.2 -mpopcnt)
+set(TESSERA_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi -mbmi2 -mf16c -mpopcnt -mlzcnt)
+set(TESSERA_ISA_LEVEL_scalar 1)
+set(TESSERA_ISA_LEVEL_sse4 2)
+set(TESSERA_ISA_LEVEL_avx2 3)
+
+# tessera_isa_objects(<prefix> <sources>...): object libraries <prefix>_<isa>.
+function(tessera_isa_objects prefix)
+  foreach(isa IN LISTS TESSERA_ISAS)
+    set(lib ${prefix}_${isa})
+    add_library(${lib} OBJECT ${ARGN})
+    target_compile_options(${lib} PRIVATE ${TESSERA_ISA_FLAGS_${isa}})
+    target_compile_definitions(${lib} PRIVATE TESSERA_ISA_NS=isa_${isa} TESSERA_ISA_LEVEL=${TESSERA_ISA_LEVEL_${isa}})
+    tessera_warnings(${lib})
+  endforeach()
+endfunction()

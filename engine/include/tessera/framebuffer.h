@@ -1,0 +1,59 @@
+// tessera: color and depth targets.
+//
+// A Framebuffer either owns its memory or wraps caller memory (borrowed: the
+// caller keeps it alive while any frame drawing into it is in flight).
+// Rows are stored bottom row first (row 0 is window y = 0, as OpenGL);
+// `stride_bytes` is the distance between rows. Color is RGBA8 (one byte per
+// channel, R first); depth is 32-bit float.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace tessera {
+
+enum class PixelFormat : std::uint8_t { RGBA8 };
+
+class Framebuffer {
+public:
+    // Owned storage: width x height color (and depth, if with_depth).
+    // Throws tessera::Error if width or height is outside 1..16384.
+    Framebuffer(int width, int height, bool with_depth = true);
+
+    // Borrowed storage. `color` must hold height rows of stride_bytes each
+    // (stride_bytes >= 4 * width); `depth` may be null (no depth buffer) or
+    // hold width * height floats, tightly packed, bottom row first.
+    Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
+                float* depth);
+
+    Framebuffer(const Framebuffer&) = delete;
+    Framebuffer& operator=(const Framebuffer&) = delete;
+    Framebuffer(Framebuffer&&) noexcept = default;
+    Framebuffer& operator=(Framebuffer&&) noexcept = default;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    PixelFormat format() const { return format_; }
+    std::size_t stride_bytes() const { return stride_; }
+    std::uint8_t* color_row(int y) { return color_ + static_cast<std::size_t>(y) * stride_; }
+    const std::uint8_t* color_row(int y) const { return color_ + static_cast<std::size_t>(y) * stride_; }
+    float* depth() { return depth_; }  // null without a depth buffer
+    const float* depth() const { return depth_; }
+
+    // Copy of the color buffer as tightly packed RGBA8, TOP row first (the
+    // order image files use).
+    std::vector<std::uint8_t> read_rgba8_top_down() const;
+
+private:
+    int width_ = 0, height_ = 0;
+    PixelFormat format_ = PixelFormat::RGBA8;
+    std::size_t stride_ = 0;
+    std::uint8_t* color_ = nullptr;
+    float* depth_ = nullptr;
+    std::unique_ptr<std::uint8_t[]> owned_color_;
+    std::unique_ptr<float[]> owned_depth_;
+};
+
+}  // namespace tessera

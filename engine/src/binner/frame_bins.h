@@ -1,0 +1,72 @@
+// The binner's hand-off to the tile workers: every set-up triangle of a
+// frame, sorted into screen tiles, in submission order.
+//
+// Work is split into chunks (a run of consecutive triangles of one draw).
+// Chunks are set up in parallel, each into its own storage (no lock per
+// triangle); a tile walks the chunks in index order, so every pixel sees the
+// triangles in the order they were submitted whatever the thread count.
+#pragma once
+
+#include "setup/draw_setup.h"
+#include "vertex/shaded_vertices.h"
+
+#include <tessera/device.h>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace tessera::detail {
+
+struct TargetInfo {
+    int width = 0, height = 0;  // viewport = whole framebuffer
+    int tile_size = 64;         // power of two, 16..256
+};
+
+class FrameBins {
+public:
+    FrameBins();
+    ~FrameBins();
+    FrameBins(const FrameBins&) = delete;
+    FrameBins& operator=(const FrameBins&) = delete;
+
+    // Starts a frame; keeps the memory of earlier frames for reuse.
+    void begin_frame(const TargetInfo& target);
+
+    // Appends n empty chunks and returns the index of the first. Called by
+    // the frontend thread only, between parallel setup phases.
+    std::size_t add_chunks(std::size_t n);
+
+    // Clips, culls, sets up and bins triangles [tri_begin, tri_end) of a draw
+    // into chunk `chunk`. Different chunks may be filled concurrently.
+    // `draw` and `verts` must stay valid until the frame's tiles are done.
+    // Adds to stats: triangles_in, _dropped, _culled, _clipped, _rejected, _drawn.
+    void setup_chunk(std::size_t chunk, const DrawSetup& draw, const ShadedVertices& verts,
+                     std::size_t tri_begin, std::size_t tri_end, FrameStats& stats);
+
+    const TargetInfo& target() const;
+    int tiles_x() const;
+    int tiles_y() const;
+    // Number of binned triangles in a tile (for scheduling heavy tiles first).
+    std::size_t tile_load(int tile) const;
+
+    struct Impl;
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+struct ClearState {
+    bool clear = true;
+    std::uint8_t color[4] = {0, 0, 0, 255};  // already converted to RGBA8
+    float depth = 1.0f;
+};
+
+// Draws every triangle binned for `tile` into `fb` (clearing the tile first
+// if asked). Tiles may be rasterized concurrently (they touch disjoint
+// pixels). Adds pixels_shaded to stats. `level` selects the kernels.
+void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb,
+                    SimdLevel level, FrameStats& stats);
+
+}  // namespace tessera::detail

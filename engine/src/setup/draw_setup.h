@@ -1,0 +1,30 @@
+// Per-draw state that primitive setup and the rasterizer need, derived once
+// per draw from DrawState by the frontend and kept in the frame arena until
+// the frame's tiles are done.
+#pragma once
+
+#include "setup/assembly.h"
+
+#include <tessera/state.h>
+
+#include <cstdint>
+
+namespace tessera::detail {
+
+struct DrawSetup {
+    std::uint32_t draw_index = 0;  // position of the draw in the frame
+    PrimitiveStream primitives;
+
+    CullFace cull_face = CullFace::None;
+    FrontFace front_face = FrontFace::CCW;
+    ShadeModel shade_model = ShadeModel::Smooth;
+    bool two_sided = false;        // back-facing triangles take ShadedVertices::back
+    int clip_plane_count = 0;      // ShadedVertices::clip_dist[0 .. n) are valid
+
+    bool depth_test = true;
+    CompareFunc depth_func = CompareFunc::Less;
+    bool depth_write = true;
+    BlendMode blend = BlendMode::None;
+};
+
+}  // namespace tessera::detail

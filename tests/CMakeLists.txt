@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tessera_test(<name> SOURCES ... [LIBS ...]): one GoogleTest executable, its
+# tests registered with ctest. Tests find the shared meshes and the repo's
+# scenes through these definitions.
+function(tessera_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    TESSERA_MODELS_DIR="${TESSERA_MODELS_DIR}"
+    TESSERA_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    TESSERA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  tessera_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(simd)
+add_subdirectory(vertex)
+add_subdirectory(raster)
+add_subdirectory(scene)
+add_subdirectory(pipeline)
+add_subdirectory(conformance)
