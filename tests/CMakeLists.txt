@@ -11,7 +11,7 @@ function(tessera_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     TESSERA_MODELS_DIR="${TESSERA_MODELS_DIR}"
-    TESSERA_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    TESSERA_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/scenes"
     TESSERA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   tessera_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,160 @@
+// The device: a frontend thread that takes submitted frames in order and
+// runs each through the pipeline on the worker arena (oneTBB).
+#include "frontend/frame_processor.h"
+#include "frontend/frame_validation.h"
+
+#include <tessera/device.h>
+#include <tessera/error.h>
+
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace tessera {
+
+struct Fence::State {
+    std::mutex mutex;
+    std::condition_variable done_cv;
+    bool done = false;
+    std::exception_ptr error;
+};
+
+void Fence::wait() {
+    if (!state_) return;
+    std::unique_lock lock(state_->mutex);
+    state_->done_cv.wait(lock, [&] { return state_->done; });
+    if (state_->error) std::rethrow_exception(state_->error);
+}
+
+bool Fence::ready() const {
+    if (!state_) return true;
+    std::lock_guard lock(state_->mutex);
+    return state_->done;
+}
+
+namespace {
+
+struct Job {
+    const Frame* frame;
+    Framebuffer* target;
+    FrameStats* stats;
+    std::shared_ptr<Fence::State> fence;
+};
+
+int checked_tile_size(int t) {
+    if (t < 16 || t > 256 || (t & (t - 1)) != 0)
+        throw Error("DeviceOptions.tile_size = " + std::to_string(t) + ": must be a power of two in 16..256");
+    return t;
+}
+
+SimdLevel resolve_level(SimdLevel requested) {
+    const SimdLevel best = detect_simd_level();
+    if (requested == SimdLevel::Auto) return best;
+    if (static_cast<int>(requested) > static_cast<int>(best))
+        throw Error(std::string("DeviceOptions.simd = ") + to_string(requested) +
+                    ": not supported by this CPU (best: " + to_string(best) + ")");
+    return requested;
+}
+
+}  // namespace
+
+struct Device::Impl {
+    SimdLevel level;
+    int tile_size;
+    std::optional<tbb::task_arena> owned_arena;
+    tbb::task_arena* arena;
+    detail::FrameProcessor processor;
+
+    std::mutex mutex;
+    std::condition_variable work_cv;
+    std::condition_variable idle_cv;
+    std::deque<Job> queue;
+    bool busy = false;
+    bool stopping = false;
+    std::thread frontend;
+
+    explicit Impl(const DeviceOptions& o)
+        : level(resolve_level(o.simd)), tile_size(checked_tile_size(o.tile_size)),
+          arena(o.arena), processor(level, tile_size) {
+        if (o.threads < 0) throw Error("DeviceOptions.threads must be >= 0 (0 = all cores)");
+        if (!arena) {
+            owned_arena.emplace(o.threads > 0 ? o.threads : tbb::info::default_concurrency());
+            arena = &*owned_arena;
+        }
+        frontend = std::thread([this] { loop(); });
+    }
+
+    ~Impl() {
+        {
+            std::lock_guard lock(mutex);
+            stopping = true;
+        }
+        work_cv.notify_all();
+        frontend.join();
+    }
+
+    void loop() {
+        for (;;) {
+            Job job;
+            {
+                std::unique_lock lock(mutex);
+                work_cv.wait(lock, [&] { return stopping || !queue.empty(); });
+                if (queue.empty()) return;  // stopping, and everything submitted is done
+                job = queue.front();
+                queue.pop_front();
+                busy = true;
+            }
+            std::exception_ptr error;
+            try {
+                FrameStats stats;
+                arena->execute([&] { processor.run(*job.frame, *job.target, stats); });
+                if (job.stats) *job.stats = stats;
+            } catch (...) {
+                error = std::current_exception();
+            }
+            {
+                std::lock_guard lock(job.fence->mutex);
+                job.fence->done = true;
+                job.fence->error = error;
+            }
+            job.fence->done_cv.notify_all();
+            {
+                std::lock_guard lock(mutex);
+                busy = false;
+            }
+            idle_cv.notify_all();
+        }
+    }
+};
+
+Device::Device(const DeviceOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Device::~Device() = default;
+
+Fence Device::submit(const Frame& frame, Framebuffer& target, FrameStats* stats) {
+    detail::validate_frame(frame, target);
+    Fence fence;
+    fence.state_ = std::make_shared<Fence::State>();
+    {
+        std::lock_guard lock(impl_->mutex);
+        impl_->queue.push_back(Job{&frame, &target, stats, fence.state_});
+    }
+    impl_->work_cv.notify_one();
+    return fence;
+}
+
+void Device::finish() {
+    std::unique_lock lock(impl_->mutex);
+    impl_->idle_cv.wait(lock, [&] { return impl_->queue.empty() && !impl_->busy; });
+}
+
+int Device::threads() const { return impl_->arena->max_concurrency(); }
+int Device::tile_size() const { return impl_->tile_size; }
+SimdLevel Device::simd() const { return impl_->level; }
+
+}  // namespace tessera

@@ -1,0 +1,170 @@
+#include "frontend/frame_processor.h"
+
+#include "setup/assembly.h"
+#include "setup/draw_setup.h"
+#include "vertex/vertex_kernels.h"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+namespace tessera::detail {
+
+namespace {
+
+// Work granularity. Vertex blocks are a multiple of kVertexPad (the kernels'
+// contract); triangle chunks are large enough that per-chunk bin overhead
+// (one counting sort over the tiles) stays small against the setup work.
+constexpr std::size_t kVerticesPerBlock = 1024;
+constexpr std::size_t kTrianglesPerChunk = 2048;
+static_assert(kVerticesPerBlock % kVertexPad == 0);
+
+struct DrawWork {
+    ShadedVertices verts;
+    DrawSetup setup;
+    VertexInput input;
+    VertexUniforms uniforms;
+    std::size_t first_chunk = 0;
+    std::size_t chunk_count = 0;
+    std::size_t triangles = 0;
+};
+
+float* alloc_floats(Arena& arena, std::size_t n) { return arena.allocate_array<float>(n); }
+
+void allocate_outputs(Arena& arena, const DrawState& state, std::size_t vertex_count, ShadedVertices& v) {
+    const std::size_t n = padded_vertex_count(vertex_count);
+    v.count = vertex_count;
+    for (float*& p : v.clip) p = alloc_floats(arena, n);
+    for (float*& p : v.front) p = alloc_floats(arena, n);
+    if (state.lighting && state.light_model.two_sided)
+        for (float*& p : v.back) p = alloc_floats(arena, n);
+    for (int i = 0; i < state.clip_plane_count; ++i) v.clip_dist[i] = alloc_floats(arena, n);
+}
+
+DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
+    const DrawState& s = draw.state;
+    DrawSetup d;
+    d.draw_index = index;
+    d.primitives.primitive = draw.mesh.primitive;
+    d.primitives.indices = draw.mesh.indices;
+    d.primitives.element_count = draw.mesh.indices ? draw.mesh.index_count : draw.mesh.vertex_count;
+    d.cull_face = s.cull_face;
+    d.front_face = s.front_face;
+    d.shade_model = s.shade_model;
+    d.two_sided = s.lighting && s.light_model.two_sided;
+    d.clip_plane_count = s.clip_plane_count;
+    d.depth_test = s.depth_test;
+    d.depth_func = s.depth_func;
+    d.depth_write = s.depth_write;
+    d.blend = s.blend;
+    return d;
+}
+
+std::uint8_t to_unorm8(float c) {
+    // pipeline.md 6: clamp, scale in single precision, round half to even.
+    const float v = std::clamp(c, 0.0f, 1.0f) * 255.0f;
+    return static_cast<std::uint8_t>(std::nearbyint(v));
+}
+
+void add(FrameStats& into, const FrameStats& s) {
+    into.triangles_in += s.triangles_in;
+    into.triangles_dropped += s.triangles_dropped;
+    into.triangles_culled += s.triangles_culled;
+    into.triangles_clipped += s.triangles_clipped;
+    into.triangles_rejected += s.triangles_rejected;
+    into.triangles_drawn += s.triangles_drawn;
+    into.pixels_shaded += s.pixels_shaded;
+}
+
+}  // namespace
+
+FrameProcessor::FrameProcessor(SimdLevel level, int tile_size) : level_(level), tile_size_(tile_size) {}
+
+void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& stats) {
+    arena_.reset();
+    bins_.begin_frame(TargetInfo{target.width(), target.height(), tile_size_});
+    const VertexKernels kernels = vertex_kernels_for(level_);
+
+    // Per-draw records live in the arena (no allocation once warmed up).
+    const std::size_t draw_count = frame.draws.size();
+    DrawWork* work = arena_.allocate_array<DrawWork>(draw_count ? draw_count : 1);
+    struct VertexBlock { std::uint32_t draw; std::uint32_t block; };
+    std::size_t block_total = 0;
+    for (std::size_t d = 0; d < draw_count; ++d) {
+        const Draw& draw = frame.draws[d];
+        DrawWork* w = new (&work[d]) DrawWork{};
+        w->uniforms = make_vertex_uniforms(draw.state);
+        w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
+        allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
+        w->setup = make_draw_setup(draw, static_cast<std::uint32_t>(d));
+        w->triangles = triangle_count(w->setup.primitives);
+        block_total += (draw.mesh.vertex_count + kVerticesPerBlock - 1) / kVerticesPerBlock;
+    }
+
+    // 1. Vertex shading: every block of every draw is one task.
+    VertexBlock* blocks = arena_.allocate_array<VertexBlock>(block_total ? block_total : 1);
+    std::size_t b = 0;
+    for (std::size_t d = 0; d < draw_count; ++d) {
+        const std::size_t n = (frame.draws[d].mesh.vertex_count + kVerticesPerBlock - 1) / kVerticesPerBlock;
+        for (std::size_t k = 0; k < n; ++k) blocks[b++] = {std::uint32_t(d), std::uint32_t(k)};
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, block_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            DrawWork& w = work[blocks[i].draw];
+            const std::size_t first = std::size_t(blocks[i].block) * kVerticesPerBlock;
+            const std::size_t count = std::min(kVerticesPerBlock, w.verts.count - first);
+            kernels.shade_vertices(w.uniforms, w.input, first, count, w.verts);
+        }
+    });
+
+    // 2. Setup and binning: chunks are numbered in submission order, which
+    // is the order every tile replays them in.
+    std::size_t chunk_total = 0;
+    for (std::size_t d = 0; d < draw_count; ++d) {
+        DrawWork& w = work[d];
+        w.chunk_count = (w.triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk;
+        w.first_chunk = bins_.add_chunks(w.chunk_count);
+        chunk_total += w.chunk_count;
+    }
+    struct ChunkRef { std::uint32_t draw; std::uint32_t index; };
+    ChunkRef* chunks = arena_.allocate_array<ChunkRef>(chunk_total ? chunk_total : 1);
+    std::size_t c = 0;
+    for (std::size_t d = 0; d < draw_count; ++d)
+        for (std::size_t k = 0; k < work[d].chunk_count; ++k) chunks[c++] = {std::uint32_t(d), std::uint32_t(k)};
+
+    tbb::enumerable_thread_specific<FrameStats> local_stats;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        FrameStats& s = local_stats.local();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const DrawWork& w = work[chunks[i].draw];
+            const std::size_t begin = std::size_t(chunks[i].index) * kTrianglesPerChunk;
+            const std::size_t end = std::min(begin + kTrianglesPerChunk, w.triangles);
+            bins_.setup_chunk(w.first_chunk + chunks[i].index, w.setup, w.verts, begin, end, s);
+        }
+    });
+
+    // 3. Rasterization: heavy tiles first, so the last task to finish is short.
+    ClearState clear;
+    clear.clear = frame.clear;
+    for (int i = 0; i < 4; ++i) clear.color[i] = to_unorm8(frame.clear_color[i]);
+    clear.depth = frame.clear_depth;
+    const int tile_count = bins_.tiles_x() * bins_.tiles_y();
+    tile_order_.resize(static_cast<std::size_t>(tile_count));
+    for (int t = 0; t < tile_count; ++t) tile_order_[static_cast<std::size_t>(t)] = t;
+    std::stable_sort(tile_order_.begin(), tile_order_.end(),
+                     [&](int a, int b2) { return bins_.tile_load(a) > bins_.tile_load(b2); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tile_order_.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          FrameStats& s = local_stats.local();
+                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                              rasterize_tile(bins_, tile_order_[i], clear, target, level_, s);
+                      });
+
+    for (const FrameStats& s : local_stats) add(stats, s);
+}
+
+}  // namespace tessera::detail

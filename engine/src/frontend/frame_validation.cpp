@@ -1,0 +1,64 @@
+#include "frontend/frame_validation.h"
+
+#include <tessera/error.h>
+
+#include <cmath>
+#include <string>
+
+namespace tessera::detail {
+
+namespace {
+
+[[noreturn]] void fail(std::size_t draw, const std::string& what) {
+    throw Error("draws[" + std::to_string(draw) + "]: " + what);
+}
+
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+}  // namespace
+
+void validate_frame(const Frame& frame, const Framebuffer& target) {
+    if (!(frame.clear_depth >= 0.0f && frame.clear_depth <= 1.0f))
+        throw Error("frame.clear_depth: must be in [0, 1]");
+    (void)target;  // its size was validated when it was made
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const Mesh& m = frame.draws[i].mesh;
+        const DrawState& s = frame.draws[i].state;
+        if (m.vertex_count > 0 && !m.positions) fail(i, "mesh.positions is null");
+        if (m.vertex_count > 0xFFFFFFFFu) fail(i, "mesh.vertex_count exceeds 2^32 - 1");
+        if (m.indices) {
+            for (std::size_t k = 0; k < m.index_count; ++k)
+                if (m.indices[k] >= m.vertex_count)
+                    fail(i, "mesh.indices[" + std::to_string(k) + "] = " + std::to_string(m.indices[k]) +
+                                " is out of range (vertex_count " + std::to_string(m.vertex_count) + ")");
+        } else if (m.index_count != 0) {
+            fail(i, "mesh.index_count is set but mesh.indices is null");
+        }
+        if (s.light_count < 0 || s.light_count > kMaxLights)
+            fail(i, "state.light_count must be in 0.." + std::to_string(kMaxLights));
+        if (s.clip_plane_count < 0 || s.clip_plane_count > kMaxClipPlanes)
+            fail(i, "state.clip_plane_count must be in 0.." + std::to_string(kMaxClipPlanes));
+        if (!finite(s.model) || !finite(s.view) || !finite(s.projection))
+            fail(i, "state matrices must be finite");
+        for (int l = 0; l < s.light_count; ++l) {
+            const Light& light = s.lights[l];
+            if (!(light.spot_cutoff == 180.0f || (light.spot_cutoff >= 0.0f && light.spot_cutoff <= 90.0f)))
+                fail(i, "state.lights[" + std::to_string(l) + "].spot_cutoff must be 180 or in [0, 90]");
+            if (!(light.spot_exponent >= 0.0f && light.spot_exponent <= 128.0f))
+                fail(i, "state.lights[" + std::to_string(l) + "].spot_exponent must be in [0, 128]");
+            const glm::vec3 a = light.attenuation;
+            if (!(a.x >= 0.0f && a.y >= 0.0f && a.z >= 0.0f) || (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f))
+                fail(i, "state.lights[" + std::to_string(l) + "].attenuation must be >= 0 and not all 0");
+        }
+        for (const Material* mat : {&s.front_material, &s.back_material})
+            if (!(mat->shininess >= 0.0f) || !std::isfinite(mat->shininess))
+                fail(i, "state material shininess must be a finite number >= 0");
+    }
+}
+
+}  // namespace tessera::detail
