@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tessera_test(<name> SOURCES ... [LIBS ...]): one GoogleTest executable, its
-# tests registered with ctest. Tests find the shared meshes and the repo's
+# tessera_test(<name> SOURCES ... [LIBS ...] [LABELS ...]): one GoogleTest
+# executable, its tests registered with ctest. Label "threads" marks the tests
+# that exercise concurrency: CI runs those under ThreadSanitizer too. Tests find the shared meshes and the repo's
 # scenes through these definitions.
 function(tessera_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
@@ -14,7 +15,11 @@ function(tessera_test name)
     TESSERA_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/scenes"
     TESSERA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   tessera_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(labels ${T_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endfunction()
 
 add_subdirectory(simd)

@@ -1,0 +1,162 @@
+// The public API end to end: device options, submission, fences, errors.
+#include <tessera/tessera.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+namespace {
+
+using tessera::Device;
+using tessera::DeviceOptions;
+using tessera::Draw;
+using tessera::Frame;
+using tessera::Framebuffer;
+
+// A quad covering the whole viewport at depth 0, unlit, in the given color.
+struct FullScreenQuad {
+    std::array<glm::vec4, 4> positions{glm::vec4(-1, -1, 0, 1), glm::vec4(1, -1, 0, 1), glm::vec4(1, 1, 0, 1),
+                                       glm::vec4(-1, 1, 0, 1)};
+    std::array<std::uint32_t, 6> indices{0, 1, 2, 0, 2, 3};
+    Draw draw(glm::vec4 color) const {
+        Draw d;
+        d.mesh.positions = positions.data();
+        d.mesh.vertex_count = positions.size();
+        d.mesh.indices = indices.data();
+        d.mesh.index_count = indices.size();
+        d.state.lighting = false;
+        d.state.color = color;
+        return d;
+    }
+};
+
+std::array<std::uint8_t, 4> pixel(const Framebuffer& fb, int x, int y) {
+    const std::uint8_t* p = fb.color_row(y) + 4 * x;
+    return {p[0], p[1], p[2], p[3]};
+}
+
+TEST(Device, ClearOnlyFrameFillsTheClearColor) {
+    Device device;
+    Framebuffer fb(37, 23);
+    Frame frame;
+    frame.clear_color = {0.3f, 1.5f, -1.0f, 1.0f};  // clamped; 0.3 -> 76 (round half even of 76.5)
+    device.submit(frame, fb).wait();
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) {
+            const auto p = pixel(fb, x, y);
+            ASSERT_EQ(p[0], 76);
+            ASSERT_EQ(p[1], 255);
+            ASSERT_EQ(p[2], 0);
+            ASSERT_EQ(p[3], 255);
+        }
+}
+
+TEST(Device, FullScreenQuadCoversEveryPixelOnce) {
+    Device device;
+    Framebuffer fb(100, 70);
+    FullScreenQuad quad;
+    Frame frame;
+    frame.draws.push_back(quad.draw({0.0f, 0.5f, 1.0f, 1.0f}));
+    tessera::FrameStats stats;
+    device.submit(frame, fb, &stats).wait();
+    EXPECT_EQ(stats.triangles_in, 2u);
+    EXPECT_EQ(stats.triangles_drawn, 2u);
+    EXPECT_EQ(stats.pixels_shaded, 100u * 70u);
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) ASSERT_EQ(pixel(fb, x, y)[2], 255) << x << "," << y;
+}
+
+TEST(Device, FramesInFlightOnTwoFramebuffers) {
+    Device device(DeviceOptions{2, 32});
+    Framebuffer a(64, 64), b(64, 64);
+    FullScreenQuad quad;
+    Frame fa, fb_frame;
+    fa.draws.push_back(quad.draw({1, 0, 0, 1}));
+    fb_frame.draws.push_back(quad.draw({0, 1, 0, 1}));
+    tessera::Fence f1 = device.submit(fa, a);
+    tessera::Fence f2 = device.submit(fb_frame, b);
+    f2.wait();
+    EXPECT_TRUE(f1.ready());  // frames complete in submission order
+    f1.wait();
+    EXPECT_EQ(pixel(a, 10, 10)[0], 255);
+    EXPECT_EQ(pixel(b, 10, 10)[1], 255);
+    device.finish();
+}
+
+TEST(Device, CallerOwnedMemoryWithStride) {
+    Device device;
+    const int w = 20, h = 10;
+    const std::size_t stride = 4 * w + 12;
+    std::vector<std::uint8_t> memory(stride * h, 0xAB);
+    std::vector<float> depth(static_cast<std::size_t>(w) * h);
+    Framebuffer fb(w, h, tessera::PixelFormat::RGBA8, memory.data(), stride, depth.data());
+    Frame frame;
+    frame.clear_color = {0, 0, 1, 1};
+    device.submit(frame, fb).wait();
+    for (int y = 0; y < h; ++y) {
+        EXPECT_EQ(memory[y * stride + 2], 255);
+        EXPECT_EQ(memory[y * stride + 4 * w], 0xAB) << "padding past the row must be untouched";
+    }
+}
+
+TEST(Device, BadOptionsAreReportedAtConstruction) {
+    EXPECT_THROW(Device(DeviceOptions{0, 48}), tessera::Error);
+    EXPECT_THROW(Device(DeviceOptions{0, 8}), tessera::Error);
+    EXPECT_THROW(Device(DeviceOptions{-1, 64}), tessera::Error);
+    EXPECT_THROW(Framebuffer(0, 10), tessera::Error);
+    EXPECT_THROW(Framebuffer(16385, 10), tessera::Error);
+}
+
+TEST(Device, BadDrawsAreReportedAtSubmit) {
+    Device device;
+    Framebuffer fb(8, 8);
+    FullScreenQuad quad;
+    std::array<std::uint32_t, 3> bad{0, 1, 9};
+    Frame frame;
+    Draw d = quad.draw({1, 1, 1, 1});
+    d.mesh.indices = bad.data();
+    d.mesh.index_count = bad.size();
+    frame.draws.push_back(d);
+    try {
+        device.submit(frame, fb);
+        FAIL() << "expected an error";
+    } catch (const tessera::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("indices[2]"), std::string::npos) << e.what();
+    }
+    frame.draws[0] = quad.draw({1, 1, 1, 1});
+    frame.draws[0].state.light_count = 9;
+    EXPECT_THROW(device.submit(frame, fb), tessera::Error);
+}
+
+TEST(Device, NonFiniteTrianglesAreDroppedAndCounted) {
+    Device device;
+    Framebuffer fb(16, 16);
+    FullScreenQuad quad;
+    quad.positions[3].x = std::numeric_limits<float>::quiet_NaN();  // only the second triangle uses vertex 3
+    Frame frame;
+    frame.draws.push_back(quad.draw({1, 1, 1, 1}));
+    tessera::FrameStats stats;
+    device.submit(frame, fb, &stats).wait();
+    EXPECT_EQ(stats.triangles_in, 2u);
+    EXPECT_EQ(stats.triangles_dropped, 1u);
+    EXPECT_EQ(stats.triangles_drawn, 1u);
+    EXPECT_GT(stats.pixels_shaded, 0u);
+    EXPECT_LT(stats.pixels_shaded, 16u * 16u);
+}
+
+TEST(Device, EverySimdLevelTheCpuHasCanBeChosen) {
+    const tessera::SimdLevel best = tessera::detect_simd_level();
+    for (auto level : {tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2}) {
+        DeviceOptions o;
+        o.simd = level;
+        if (static_cast<int>(level) > static_cast<int>(best)) {
+            EXPECT_THROW(Device{o}, tessera::Error);
+            continue;
+        }
+        Device device(o);
+        EXPECT_EQ(device.simd(), level);
+    }
+}
+
+}  // namespace
