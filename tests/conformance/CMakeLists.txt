@@ -1,1 +1,35 @@
-# Tests of the conformance area.
+# Conformance: tessera against Mesa's llvmpipe, driven through OSMesa with
+# legacy fixed-function OpenGL (osmesa_oracle.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(TESSERA_GL_INCLUDE_DIR GL/gl.h REQUIRED)          # mesa-common-dev
+find_path(TESSERA_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libosmesa6-dev
+find_package(OpenImageIO REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# The oracle and the image metrics. They need only the public headers (the
+# Scene struct), not the engine or the loader, so the oracle's own tests
+# build and run before those exist.
+add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp image_compare.cpp)
+target_include_directories(tessera_osmesa_oracle
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine/include
+  PRIVATE ${TESSERA_GL_INCLUDE_DIR} ${TESSERA_OSMESA_INCLUDE_DIR})
+target_link_libraries(tessera_osmesa_oracle PUBLIC glm::glm TBB::tbb
+  PRIVATE PkgConfig::OSMESA OpenImageIO::OpenImageIO)
+tessera_warnings(tessera_osmesa_oracle)
+
+# The oracle checks itself, and documents llvmpipe's rasterization facts.
+tessera_test(tessera_oracle_test SOURCES oracle_test.cpp llvmpipe_facts_test.cpp
+  LIBS tessera_osmesa_oracle)
+
+# One test per scene of tests/data/conformance: tessera vs llvmpipe.
+tessera_test(tessera_conformance_test SOURCES conformance_test.cpp
+  LIBS tessera_osmesa_oracle tessera::scene nlohmann_json::nlohmann_json)
+target_compile_definitions(tessera_conformance_test PRIVATE
+  TESSERA_CONFORMANCE_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+# tessera-osmesa-render: a scene file through the oracle to an image file.
+add_executable(tessera-osmesa-render osmesa_render_main.cpp)
+target_link_libraries(tessera-osmesa-render PRIVATE tessera_osmesa_oracle tessera::scene
+  OpenImageIO::OpenImageIO)
+tessera_warnings(tessera-osmesa-render)

@@ -1,0 +1,125 @@
+// Conformance: every scene of tests/data/conformance rendered by tessera and
+// by Mesa's llvmpipe (osmesa_oracle.h) must agree. The bar (issue 1): at most
+// 0.1% of pixels may differ by more than 1/255 in some RGB channel, and the
+// PSNR over RGB must be at least 50 dB. llvmpipe and softpipe differ on under
+// 0.01% of pixels on such scenes: the bar leaves room for rounding, not for
+// a different fill rule, snapping or interpolation.
+//
+// On failure (or with TESSERA_CONFORMANCE_WRITE_IMAGES=1) the test writes
+// <scene>.tessera.png, <scene>.llvmpipe.png and <scene>.diff.png (see
+// write_diff_image) into TESSERA_CONFORMANCE_OUT_DIR.
+#include "image_compare.h"
+#include "osmesa_oracle.h"
+
+#include <tessera/tessera.h>
+#include <tessera/scene/scene.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace tessera::conformance {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMaxFractionOver1 = 0.001;  // 0.1% of pixels
+constexpr double kMinPsnr = 50.0;            // dB
+
+const fs::path kSceneDir = fs::path(TESSERA_TEST_DATA_DIR) / "conformance";
+
+std::vector<std::string> scene_names() {
+    std::vector<std::string> names;
+    if (fs::is_directory(kSceneDir))
+        for (const auto& e : fs::directory_iterator(kSceneDir))
+            if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// Mesh files a scene references that do not exist (the shared models live
+// beside the repository and may be absent from a checkout).
+std::vector<fs::path> missing_mesh_files(const fs::path& scene_file) {
+    std::ifstream in(scene_file);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    std::vector<fs::path> missing;
+    if (!j.contains("objects") || !j["objects"].is_array()) return missing;
+    for (const auto& o : j["objects"]) {
+        if (!o.is_object() || !o.contains("mesh") || !o["mesh"].contains("file")) continue;
+        const fs::path p = scene_file.parent_path() / o["mesh"]["file"].get<std::string>();
+        if (!fs::exists(p)) missing.push_back(p.lexically_normal());
+    }
+    return missing;
+}
+
+// Fraction of pixels whose RGB differs from the clear color.
+double drawn_fraction(const std::vector<std::uint8_t>& img, const scene::Scene& s) {
+    const glm::vec4 c = glm::clamp(s.clear_color, 0.0f, 1.0f);
+    const int cr = int(std::nearbyint(c.r * 255.0f)), cg = int(std::nearbyint(c.g * 255.0f)),
+              cb = int(std::nearbyint(c.b * 255.0f));
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < img.size(); i += 4)
+        n += img[i] != cr || img[i + 1] != cg || img[i + 2] != cb;
+    return double(n) / double(img.size() / 4);
+}
+
+class Conformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Conformance, MatchesLlvmpipe) {
+    const fs::path file = kSceneDir / (GetParam() + ".json");
+    for (const fs::path& m : missing_mesh_files(file))
+        GTEST_SKIP() << "model file " << m << " is missing (the shared models belong beside the repo)";
+
+    const scene::Scene scene = scene::load_scene(file);
+    const int w = scene.width, h = scene.height;
+
+    Device device;
+    const Frame frame = scene.make_frame();
+    Framebuffer fb(w, h);
+    FrameStats stats;
+    device.submit(frame, fb, &stats).wait();
+    const std::vector<std::uint8_t> ours = fb.read_rgba8_top_down();
+    const std::vector<std::uint8_t> ref = render_with_osmesa(scene);
+
+    const ImageDiff d = compare_rgba8(ours, ref, w, h);
+    const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= kMinPsnr;
+    std::printf("%s: %s; tessera drew %llu of %llu triangles\n", GetParam().c_str(), d.summary().c_str(),
+                static_cast<unsigned long long>(stats.triangles_drawn),
+                static_cast<unsigned long long>(stats.triangles_in));
+    RecordProperty("fraction_over_1", std::to_string(d.fraction_over_1()));
+    RecordProperty("psnr_db", std::to_string(d.psnr));
+
+    const char* always = std::getenv("TESSERA_CONFORMANCE_WRITE_IMAGES");
+    if (!pass || (always && *always && *always != '0')) {
+        const fs::path out = TESSERA_CONFORMANCE_OUT_DIR;
+        fs::create_directories(out);
+        write_rgba8(out / (GetParam() + ".tessera.png"), ours, w, h);
+        write_rgba8(out / (GetParam() + ".llvmpipe.png"), ref, w, h);
+        write_diff_image(out / (GetParam() + ".diff.png"), ours, ref, w, h);
+        std::printf("images written to %s/%s.{tessera,llvmpipe,diff}.png\n", out.c_str(), GetParam().c_str());
+    }
+    EXPECT_LE(d.fraction_over_1(), kMaxFractionOver1) << d.summary();
+    EXPECT_GE(d.psnr, kMinPsnr) << d.summary();
+    // A scene that draws (almost) nothing proves nothing.
+    EXPECT_GE(drawn_fraction(ref, scene), 0.05) << "the reference image is mostly clear color";
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+    std::string n = info.param;
+    for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Conformance, ::testing::ValuesIn(scene_names()), test_name);
+
+TEST(ConformanceSuite, HasAtLeastTwelveScenes) { EXPECT_GE(scene_names().size(), 12u) << kSceneDir; }
+
+}  // namespace
+}  // namespace tessera::conformance
