@@ -69,9 +69,10 @@ public:
     Fence() = default;
     void wait();                 // blocks until the frame is done; rethrows its error
     bool ready() const;
+
+    struct State;  // opaque; shared by the fence and the device
 private:
     friend class Device;
-    struct State;
     std::shared_ptr<State> state_;
 };
 

@@ -1,0 +1,179 @@
+// tessera/gles1.h: an OpenGL ES 1.1-style immediate facade over tessera.
+//
+// Existing fixed-function code moves onto tessera by changing its context
+// creation: create a context on a Device and a Framebuffer, make it current
+// on the thread, and the usual gl* calls record draws into frames that the
+// device renders. Semantics are OpenGL ES 1.1's, including the error model:
+// an invalid call sets the context's error flag (first error wins until
+// glGetError reads it) and has no other effect.
+//
+// Subset: the common-profile calls below. GL_LIGHT_MODEL_LOCAL_VIEWER is
+// accepted as an extension (desktop GL's value); blending supports the pairs
+// (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE) and (GL_ONE, GL_ZERO);
+// the viewport must cover the whole framebuffer (other viewports set
+// GL_INVALID_VALUE). Vertex arrays are read at the draw call, as in GL.
+//
+// Threads: a context is current on at most one thread; each thread has its
+// own current context (the one piece of thread-local state in tessera, as
+// GL's model requires). Frames are submitted to the device at glClear after
+// draws, glFlush and glFinish; glFinish waits for them.
+#pragma once
+
+#include <tessera/device.h>
+#include <tessera/framebuffer.h>
+
+#include <cstdint>
+
+typedef unsigned int GLenum;
+typedef unsigned char GLboolean;
+typedef unsigned int GLbitfield;
+typedef void GLvoid;
+typedef int GLint;
+typedef int GLsizei;
+typedef unsigned char GLubyte;
+typedef unsigned int GLuint;
+typedef float GLfloat;
+typedef float GLclampf;
+
+#define GL_NO_ERROR 0
+#define GL_INVALID_ENUM 0x0500
+#define GL_INVALID_VALUE 0x0501
+#define GL_INVALID_OPERATION 0x0502
+#define GL_STACK_OVERFLOW 0x0503
+#define GL_STACK_UNDERFLOW 0x0504
+#define GL_OUT_OF_MEMORY 0x0505
+#define GL_FALSE 0
+#define GL_TRUE 1
+#define GL_TRIANGLES 0x0004
+#define GL_TRIANGLE_STRIP 0x0005
+#define GL_TRIANGLE_FAN 0x0006
+#define GL_UNSIGNED_BYTE 0x1401
+#define GL_UNSIGNED_SHORT 0x1403
+#define GL_UNSIGNED_INT 0x1405
+#define GL_FLOAT 0x1406
+#define GL_MODELVIEW 0x1700
+#define GL_PROJECTION 0x1701
+#define GL_LIGHTING 0x0B50
+#define GL_LIGHT0 0x4000
+#define GL_LIGHT1 0x4001
+#define GL_LIGHT2 0x4002
+#define GL_LIGHT3 0x4003
+#define GL_LIGHT4 0x4004
+#define GL_LIGHT5 0x4005
+#define GL_LIGHT6 0x4006
+#define GL_LIGHT7 0x4007
+#define GL_CULL_FACE 0x0B44
+#define GL_DEPTH_TEST 0x0B71
+#define GL_BLEND 0x0BE2
+#define GL_NORMALIZE 0x0BA1
+#define GL_RESCALE_NORMAL 0x803A
+#define GL_COLOR_MATERIAL 0x0B57
+#define GL_CLIP_PLANE0 0x3000
+#define GL_CLIP_PLANE1 0x3001
+#define GL_CLIP_PLANE2 0x3002
+#define GL_CLIP_PLANE3 0x3003
+#define GL_CLIP_PLANE4 0x3004
+#define GL_CLIP_PLANE5 0x3005
+#define GL_DITHER 0x0BD0
+#define GL_VERTEX_ARRAY 0x8074
+#define GL_NORMAL_ARRAY 0x8075
+#define GL_COLOR_ARRAY 0x8076
+#define GL_AMBIENT 0x1200
+#define GL_DIFFUSE 0x1201
+#define GL_SPECULAR 0x1202
+#define GL_POSITION 0x1203
+#define GL_SPOT_DIRECTION 0x1204
+#define GL_SPOT_EXPONENT 0x1205
+#define GL_SPOT_CUTOFF 0x1206
+#define GL_CONSTANT_ATTENUATION 0x1207
+#define GL_LINEAR_ATTENUATION 0x1208
+#define GL_QUADRATIC_ATTENUATION 0x1209
+#define GL_EMISSION 0x1600
+#define GL_SHININESS 0x1601
+#define GL_AMBIENT_AND_DIFFUSE 0x1602
+#define GL_FRONT 0x0404
+#define GL_BACK 0x0405
+#define GL_FRONT_AND_BACK 0x0408
+#define GL_LIGHT_MODEL_LOCAL_VIEWER 0x0B51
+#define GL_LIGHT_MODEL_TWO_SIDE 0x0B52
+#define GL_LIGHT_MODEL_AMBIENT 0x0B53
+#define GL_FLAT 0x1D00
+#define GL_SMOOTH 0x1D01
+#define GL_CW 0x0900
+#define GL_CCW 0x0901
+#define GL_NEVER 0x0200
+#define GL_LESS 0x0201
+#define GL_EQUAL 0x0202
+#define GL_LEQUAL 0x0203
+#define GL_GREATER 0x0204
+#define GL_NOTEQUAL 0x0205
+#define GL_GEQUAL 0x0206
+#define GL_ALWAYS 0x0207
+#define GL_ZERO 0
+#define GL_ONE 1
+#define GL_SRC_ALPHA 0x0302
+#define GL_ONE_MINUS_SRC_ALPHA 0x0303
+#define GL_DEPTH_BUFFER_BIT 0x00000100
+#define GL_COLOR_BUFFER_BIT 0x00004000
+
+namespace tessera::gles1 {
+
+// A GL ES 1.1 context drawing into `target` through `device`; both must
+// outlive it. Destroying a context finishes its frames.
+class Context;
+
+Context* create_context(Device& device, Framebuffer& target);
+void destroy_context(Context* context);
+// Makes `context` current on the calling thread (null: none).
+void make_current(Context* context);
+Context* current_context();
+
+}  // namespace tessera::gles1
+
+// The GL calls act on the calling thread's current context; without one they
+// do nothing (glGetError returns GL_INVALID_OPERATION).
+extern "C" {
+void glViewport(GLint x, GLint y, GLsizei width, GLsizei height);
+void glMatrixMode(GLenum mode);
+void glLoadIdentity(void);
+void glLoadMatrixf(const GLfloat* m);
+void glMultMatrixf(const GLfloat* m);
+void glPushMatrix(void);
+void glPopMatrix(void);
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z);
+void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
+void glScalef(GLfloat x, GLfloat y, GLfloat z);
+void glFrustumf(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
+void glOrthof(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
+void glLightf(GLenum light, GLenum pname, GLfloat param);
+void glLightfv(GLenum light, GLenum pname, const GLfloat* params);
+void glMaterialf(GLenum face, GLenum pname, GLfloat param);
+void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params);
+void glLightModelf(GLenum pname, GLfloat param);
+void glLightModelfv(GLenum pname, const GLfloat* params);
+void glShadeModel(GLenum mode);
+void glEnable(GLenum cap);
+void glDisable(GLenum cap);
+GLboolean glIsEnabled(GLenum cap);
+void glFrontFace(GLenum mode);
+void glCullFace(GLenum mode);
+void glClipPlanef(GLenum plane, const GLfloat* equation);
+void glDepthFunc(GLenum func);
+void glDepthMask(GLboolean flag);
+void glBlendFunc(GLenum sfactor, GLenum dfactor);
+void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+void glClearDepthf(GLclampf depth);
+void glClear(GLbitfield mask);
+void glColor4f(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+void glNormal3f(GLfloat nx, GLfloat ny, GLfloat nz);
+void glEnableClientState(GLenum array);
+void glDisableClientState(GLenum array);
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer);
+void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+void glDrawArrays(GLenum mode, GLint first, GLsizei count);
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
+void glFlush(void);
+void glFinish(void);
+GLenum glGetError(void);
+}

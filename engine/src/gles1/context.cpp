@@ -1,0 +1,415 @@
+#include "gles1/context.h"
+
+#include <tessera/error.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace tessera::gles1 {
+
+namespace {
+
+constexpr std::size_t kMaxModelviewDepth = 32;   // GL ES 1.1 requires at least 16
+constexpr std::size_t kMaxProjectionDepth = 4;   // ... and at least 2
+
+glm::vec4 vec4_of(const GLfloat* p) { return {p[0], p[1], p[2], p[3]}; }
+
+bool same_matrix(const glm::mat4& a, const glm::mat4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool compare_func(GLenum f, CompareFunc& out) {
+    if (f < GL_NEVER || f > GL_ALWAYS) return false;
+    out = static_cast<CompareFunc>(f - GL_NEVER);  // GL's enum order is tessera's
+    return true;
+}
+
+// GL's default light state: GL_LIGHT0 is white, the others black.
+std::array<Light, kMaxLights> default_lights() {
+    std::array<Light, kMaxLights> l{};
+    for (int i = 1; i < kMaxLights; ++i) l[i].diffuse = l[i].specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    return l;
+}
+
+}  // namespace
+
+static_assert(int(CompareFunc::Always) == GL_ALWAYS - GL_NEVER);
+
+Context::Context(Device& device, Framebuffer& target) : device_(device), target_(target) {
+    const auto lights = default_lights();
+    for (int i = 0; i < kMaxLights; ++i) lights_[i].light = lights[i];
+    pending_ = std::make_unique<PendingFrame>();
+    pending_->frame.clear = false;
+}
+
+Context::~Context() {
+    try {
+        finish();
+    } catch (...) {
+        // A destructor must not throw; the frames are finished either way.
+    }
+}
+
+void Context::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+    if (w < 0 || h < 0) return set_error(GL_INVALID_VALUE);
+    // tessera's viewport is the whole framebuffer (see the header).
+    if (x != 0 || y != 0 || w != target_.width() || h != target_.height()) return set_error(GL_INVALID_VALUE);
+}
+
+void Context::matrix_mode(GLenum mode) {
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) return set_error(GL_INVALID_ENUM);
+    mode_ = mode;
+}
+
+void Context::load_matrix(const glm::mat4& m) { top() = m; }
+void Context::mult_matrix(const glm::mat4& m) { top() = top() * m; }
+
+void Context::push_matrix() {
+    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
+    const std::size_t max = mode_ == GL_MODELVIEW ? kMaxModelviewDepth : kMaxProjectionDepth;
+    if (stack.size() >= max) return set_error(GL_STACK_OVERFLOW);
+    stack.push_back(stack.back());
+}
+
+void Context::pop_matrix() {
+    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
+    if (stack.size() <= 1) return set_error(GL_STACK_UNDERFLOW);
+    stack.pop_back();
+}
+
+void Context::light(GLenum which, GLenum pname, const GLfloat* p, int count) {
+    if (which < GL_LIGHT0 || which >= GL_LIGHT0 + kMaxLights) return set_error(GL_INVALID_ENUM);
+    Light& l = lights_[which - GL_LIGHT0].light;
+    const bool vector_param = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR ||
+                              pname == GL_POSITION || pname == GL_SPOT_DIRECTION;
+    if (vector_param && count == 1) return set_error(GL_INVALID_ENUM);  // glLightf takes scalars only
+    switch (pname) {
+        case GL_AMBIENT: l.ambient = vec4_of(p); break;
+        case GL_DIFFUSE: l.diffuse = vec4_of(p); break;
+        case GL_SPECULAR: l.specular = vec4_of(p); break;
+        // Positions and directions go to eye space by the modelview current now.
+        case GL_POSITION: l.position = modelview_.back() * vec4_of(p); break;
+        case GL_SPOT_DIRECTION: l.spot_direction = glm::mat3(modelview_.back()) * glm::vec3(p[0], p[1], p[2]); break;
+        case GL_SPOT_EXPONENT:
+            if (!(p[0] >= 0.0f && p[0] <= 128.0f)) return set_error(GL_INVALID_VALUE);
+            l.spot_exponent = p[0];
+            break;
+        case GL_SPOT_CUTOFF:
+            if (!(p[0] == 180.0f || (p[0] >= 0.0f && p[0] <= 90.0f))) return set_error(GL_INVALID_VALUE);
+            l.spot_cutoff = p[0];
+            break;
+        case GL_CONSTANT_ATTENUATION:
+        case GL_LINEAR_ATTENUATION:
+        case GL_QUADRATIC_ATTENUATION: {
+            if (!(p[0] >= 0.0f)) return set_error(GL_INVALID_VALUE);
+            glm::vec3 a = l.attenuation;
+            a[pname - GL_CONSTANT_ATTENUATION] = p[0];
+            // tessera rejects (0,0,0), whose attenuation is infinite (scene-format.md).
+            if (a == glm::vec3(0.0f)) return set_error(GL_INVALID_VALUE);
+            l.attenuation = a;
+            break;
+        }
+        default: return set_error(GL_INVALID_ENUM);
+    }
+}
+
+void Context::material(GLenum face, GLenum pname, const GLfloat* p, int count) {
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return set_error(GL_INVALID_ENUM);
+    if (pname != GL_SHININESS && count == 1) return set_error(GL_INVALID_ENUM);
+    if (pname == GL_SHININESS && !(p[0] >= 0.0f && p[0] <= 128.0f)) return set_error(GL_INVALID_VALUE);
+    for (Material* m : {&front_, &back_}) {
+        if ((m == &front_ && face == GL_BACK) || (m == &back_ && face == GL_FRONT)) continue;
+        switch (pname) {
+            case GL_AMBIENT: m->ambient = vec4_of(p); break;
+            case GL_DIFFUSE: m->diffuse = vec4_of(p); break;
+            case GL_AMBIENT_AND_DIFFUSE: m->ambient = m->diffuse = vec4_of(p); break;
+            case GL_SPECULAR: m->specular = vec4_of(p); break;
+            case GL_EMISSION: m->emission = vec4_of(p); break;
+            case GL_SHININESS: m->shininess = p[0]; break;
+            default: return set_error(GL_INVALID_ENUM);
+        }
+    }
+}
+
+void Context::light_model(GLenum pname, const GLfloat* p, int count) {
+    switch (pname) {
+        case GL_LIGHT_MODEL_AMBIENT:
+            if (count == 1) return set_error(GL_INVALID_ENUM);
+            light_model_.ambient = vec4_of(p);
+            break;
+        case GL_LIGHT_MODEL_TWO_SIDE: light_model_.two_sided = p[0] != 0.0f; break;
+        case GL_LIGHT_MODEL_LOCAL_VIEWER: light_model_.local_viewer = p[0] != 0.0f; break;
+        default: return set_error(GL_INVALID_ENUM);
+    }
+}
+
+void Context::shade_model(GLenum mode) {
+    if (mode == GL_FLAT) shade_model_ = ShadeModel::Flat;
+    else if (mode == GL_SMOOTH) shade_model_ = ShadeModel::Smooth;
+    else set_error(GL_INVALID_ENUM);
+}
+
+void Context::set_capability(GLenum cap, bool on) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) { lights_[cap - GL_LIGHT0].enabled = on; return; }
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) {
+        clip_planes_[cap - GL_CLIP_PLANE0].enabled = on;
+        return;
+    }
+    switch (cap) {
+        case GL_LIGHTING: lighting_ = on; break;
+        case GL_CULL_FACE: cull_ = on; break;
+        case GL_DEPTH_TEST: depth_test_ = on; break;
+        case GL_BLEND: blend_ = on; break;
+        case GL_NORMALIZE: normalize_ = on; break;
+        case GL_RESCALE_NORMAL: rescale_ = on; break;
+        case GL_COLOR_MATERIAL:
+            color_material_ = on;
+            if (on) color(current_color_);  // GL: the material tracks the current color at once
+            break;
+        case GL_DITHER: break;  // no dithering: output is exact (pipeline.md 6)
+        default: set_error(GL_INVALID_ENUM);
+    }
+}
+
+GLboolean Context::is_enabled(GLenum cap) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return lights_[cap - GL_LIGHT0].enabled;
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return clip_planes_[cap - GL_CLIP_PLANE0].enabled;
+    switch (cap) {
+        case GL_LIGHTING: return lighting_;
+        case GL_CULL_FACE: return cull_;
+        case GL_DEPTH_TEST: return depth_test_;
+        case GL_BLEND: return blend_;
+        case GL_NORMALIZE: return normalize_;
+        case GL_RESCALE_NORMAL: return rescale_;
+        case GL_COLOR_MATERIAL: return color_material_;
+        case GL_DITHER: return GL_FALSE;
+        case GL_VERTEX_ARRAY: return vertex_array_.enabled;
+        case GL_NORMAL_ARRAY: return normal_array_.enabled;
+        case GL_COLOR_ARRAY: return color_array_.enabled;
+        default: set_error(GL_INVALID_ENUM); return GL_FALSE;
+    }
+}
+
+void Context::front_face(GLenum mode) {
+    if (mode == GL_CCW) front_face_ = FrontFace::CCW;
+    else if (mode == GL_CW) front_face_ = FrontFace::CW;
+    else set_error(GL_INVALID_ENUM);
+}
+
+void Context::cull_face(GLenum mode) {
+    if (mode == GL_BACK) cull_mode_ = CullFace::Back;
+    else if (mode == GL_FRONT) cull_mode_ = CullFace::Front;
+    else if (mode == GL_FRONT_AND_BACK) cull_mode_ = CullFace::FrontAndBack;
+    else set_error(GL_INVALID_ENUM);
+}
+
+void Context::clip_plane(GLenum plane, const GLfloat* eq) {
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return set_error(GL_INVALID_ENUM);
+    ClipPlaneState& c = clip_planes_[plane - GL_CLIP_PLANE0];
+    c.object_plane = vec4_of(eq);
+    c.modelview = modelview_.back();
+}
+
+void Context::depth_func(GLenum func) {
+    if (!compare_func(func, depth_func_)) set_error(GL_INVALID_ENUM);
+}
+
+void Context::blend_func(GLenum src, GLenum dst) {
+    if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) blend_mode_ = BlendMode::Alpha;
+    else if (src == GL_ONE && dst == GL_ONE) blend_mode_ = BlendMode::Add;
+    else if (src == GL_ONE && dst == GL_ZERO) blend_mode_ = BlendMode::None;
+    else set_error(GL_INVALID_ENUM);  // a pair tessera does not implement (see the header)
+}
+
+void Context::clear(GLbitfield mask) {
+    if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x400 /* stencil: no stencil buffer */))
+        return set_error(GL_INVALID_VALUE);
+    if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))) return;
+    if (!pending_->frame.draws.empty()) submit_pending();
+    Frame& f = pending_->frame;
+    f.clear = true;
+    f.clear_color = clear_color_;
+    f.clear_depth = clear_depth_;
+}
+
+void Context::color(const glm::vec4& c) {
+    current_color_ = c;
+    if (color_material_) front_.ambient = front_.diffuse = back_.ambient = back_.diffuse = c;
+}
+
+void Context::client_state(GLenum array, bool on) {
+    switch (array) {
+        case GL_VERTEX_ARRAY: vertex_array_.enabled = on; break;
+        case GL_NORMAL_ARRAY: normal_array_.enabled = on; break;
+        case GL_COLOR_ARRAY: color_array_.enabled = on; break;
+        default: set_error(GL_INVALID_ENUM);
+    }
+}
+
+void Context::vertex_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
+    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
+    vertex_array_ = {vertex_array_.enabled, size, type, stride, p};
+}
+
+void Context::normal_pointer(GLenum type, GLsizei stride, const void* p) {
+    if (stride < 0) return set_error(GL_INVALID_VALUE);
+    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
+    normal_array_ = {normal_array_.enabled, 3, type, stride, p};
+}
+
+void Context::color_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+    if (size != 4 || stride < 0) return set_error(GL_INVALID_VALUE);
+    if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);
+    color_array_ = {color_array_.enabled, size, type, stride, p};
+}
+
+bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& out) {
+    if (!vertex_array_.enabled || !vertex_array_.pointer) return false;
+    const auto* base = static_cast<const std::uint8_t*>(vertex_array_.pointer);
+    const std::size_t vstride = vertex_array_.stride ? vertex_array_.stride : vertex_array_.size * sizeof(float);
+    out.positions.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        std::memcpy(v, base + (first + i) * vstride, sizeof(float) * vertex_array_.size);
+        out.positions[i] = {v[0], v[1], v[2], v[3]};
+    }
+    if (normal_array_.enabled && normal_array_.pointer) {
+        const auto* nb = static_cast<const std::uint8_t*>(normal_array_.pointer);
+        const std::size_t nstride = normal_array_.stride ? normal_array_.stride : 3 * sizeof(float);
+        out.normals.resize(count);
+        for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.normals[i], nb + (first + i) * nstride, 3 * sizeof(float));
+    } else if (current_normal_ != glm::vec3(0.0f, 0.0f, 1.0f)) {
+        out.normals.assign(count, current_normal_);  // the engine's default normal is (0,0,1)
+    }
+    if (color_array_.enabled && color_array_.pointer) {
+        const auto* cb = static_cast<const std::uint8_t*>(color_array_.pointer);
+        const bool bytes = color_array_.type == GL_UNSIGNED_BYTE;
+        const std::size_t cstride = color_array_.stride ? color_array_.stride : (bytes ? 4 : 16);
+        out.colors.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint8_t* src = cb + (first + i) * cstride;
+            if (bytes) out.colors[i] = glm::vec4(src[0], src[1], src[2], src[3]) / 255.0f;
+            else std::memcpy(&out.colors[i], src, 4 * sizeof(float));
+        }
+    }
+    return true;
+}
+
+DrawState Context::current_state() const {
+    DrawState s;
+    s.model = modelview_.back();  // view stays identity: V * M == M exactly
+    s.projection = projection_.back();
+    s.front_material = front_;
+    s.back_material = back_;
+    s.light_model = light_model_;
+    for (const LightState& l : lights_)
+        if (l.enabled) s.lights[s.light_count++] = l.light;
+    s.lighting = lighting_;
+    s.color_material = color_material_;
+    s.color = current_color_;
+    s.shade_model = shade_model_;
+    s.normalize = normalize_ ? NormalizeMode::Normalize : rescale_ ? NormalizeMode::Rescale : NormalizeMode::None;
+    s.cull_face = cull_ ? cull_mode_ : CullFace::None;
+    s.front_face = front_face_;
+    for (const ClipPlaneState& c : clip_planes_) {
+        if (!c.enabled) continue;
+        // GL fixes the plane in eye space when it is given; DrawState takes it in
+        // the draw's object space. Unchanged modelview (the usual case): as given.
+        glm::vec4 p = c.object_plane;
+        if (!same_matrix(c.modelview, s.model)) {
+            const glm::vec4 eye = glm::transpose(glm::inverse(c.modelview)) * c.object_plane;
+            p = glm::transpose(s.model) * eye;
+        }
+        s.clip_planes[s.clip_plane_count++] = p;
+    }
+    s.depth_test = depth_test_;
+    s.depth_func = depth_func_;
+    s.depth_write = depth_write_;
+    s.blend = blend_ ? blend_mode_ : BlendMode::None;
+    return s;
+}
+
+bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
+    Draw d;
+    switch (mode) {
+        case GL_TRIANGLES: d.mesh.primitive = Primitive::Triangles; break;
+        case GL_TRIANGLE_STRIP: d.mesh.primitive = Primitive::TriangleStrip; break;
+        case GL_TRIANGLE_FAN: d.mesh.primitive = Primitive::TriangleFan; break;
+        default: set_error(GL_INVALID_ENUM); return false;  // points and lines: not yet (issue 6)
+    }
+    d.mesh.positions = storage->positions.data();
+    d.mesh.vertex_count = storage->positions.size();
+    d.mesh.normals = storage->normals.empty() ? nullptr : storage->normals.data();
+    d.mesh.colors = storage->colors.empty() ? nullptr : storage->colors.data();
+    if (!storage->indices.empty()) {
+        d.mesh.indices = storage->indices.data();
+        d.mesh.index_count = storage->indices.size();
+    }
+    d.state = current_state();
+    pending_->frame.draws.push_back(d);
+    pending_->storage.push_back(std::move(storage));
+    return true;
+}
+
+void Context::draw_arrays(GLenum mode, GLint first, GLsizei count) {
+    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
+    if (first < 0 || count < 0) return set_error(GL_INVALID_VALUE);
+    auto storage = std::make_unique<DrawStorage>();
+    if (count == 0 || !copy_vertices(std::size_t(first), std::size_t(count), *storage)) return;
+    record(mode, std::move(storage));
+}
+
+void Context::draw_elements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+        return set_error(GL_INVALID_ENUM);
+    if (count < 0) return set_error(GL_INVALID_VALUE);
+    if (count == 0 || !indices) return;
+    auto storage = std::make_unique<DrawStorage>();
+    storage->indices.resize(std::size_t(count));
+    for (GLsizei i = 0; i < count; ++i) {
+        switch (type) {
+            case GL_UNSIGNED_BYTE: storage->indices[i] = static_cast<const std::uint8_t*>(indices)[i]; break;
+            case GL_UNSIGNED_SHORT: storage->indices[i] = static_cast<const std::uint16_t*>(indices)[i]; break;
+            default: storage->indices[i] = static_cast<const std::uint32_t*>(indices)[i]; break;
+        }
+    }
+    const std::uint32_t max_index = *std::max_element(storage->indices.begin(), storage->indices.end());
+    if (!copy_vertices(0, std::size_t(max_index) + 1, *storage)) return;
+    record(mode, std::move(storage));
+}
+
+void Context::submit_pending() {
+    if (pending_->frame.draws.empty() && !pending_->frame.clear) return;
+    try {
+        pending_->fence = device_.submit(pending_->frame, target_);
+        in_flight_.push_back(std::move(pending_));
+    } catch (const tessera::Error&) {
+        set_error(GL_INVALID_OPERATION);
+    }
+    pending_ = std::make_unique<PendingFrame>();
+    pending_->frame.clear = false;
+    reclaim(false);
+}
+
+void Context::reclaim(bool wait_all) {
+    while (!in_flight_.empty() && (wait_all || in_flight_.front()->fence.ready())) {
+        try {
+            in_flight_.front()->fence.wait();
+        } catch (const tessera::Error&) {
+            set_error(GL_OUT_OF_MEMORY);
+        }
+        in_flight_.pop_front();
+    }
+}
+
+void Context::flush() { submit_pending(); }
+
+void Context::finish() {
+    submit_pending();
+    reclaim(true);
+}
+
+}  // namespace tessera::gles1

@@ -1,0 +1,123 @@
+// The state machine behind tessera/gles1.h: GL ES 1.1 state, turned into a
+// tessera::Draw at every draw call and into frames submitted to the device.
+#pragma once
+
+#include <tessera/device.h>
+#include <tessera/gles1.h>
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <vector>
+
+namespace tessera::gles1 {
+
+class Context {
+public:
+    Context(Device& device, Framebuffer& target);
+    ~Context();
+
+    void set_error(GLenum e) { if (error_ == GL_NO_ERROR) error_ = e; }
+    GLenum take_error() { const GLenum e = error_; error_ = GL_NO_ERROR; return e; }
+
+    void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
+    void matrix_mode(GLenum mode);
+    void load_matrix(const glm::mat4& m);
+    void mult_matrix(const glm::mat4& m);
+    void push_matrix();
+    void pop_matrix();
+    void light(GLenum light, GLenum pname, const GLfloat* params, int count);
+    void material(GLenum face, GLenum pname, const GLfloat* params, int count);
+    void light_model(GLenum pname, const GLfloat* params, int count);
+    void shade_model(GLenum mode);
+    void set_capability(GLenum cap, bool on);
+    GLboolean is_enabled(GLenum cap);
+    void front_face(GLenum mode);
+    void cull_face(GLenum mode);
+    void clip_plane(GLenum plane, const GLfloat* equation);
+    void depth_func(GLenum func);
+    void depth_mask(bool flag) { depth_write_ = flag; }
+    void blend_func(GLenum src, GLenum dst);
+    void clear_color(const glm::vec4& c) { clear_color_ = glm::clamp(c, 0.0f, 1.0f); }
+    void clear_depth(float d) { clear_depth_ = glm::clamp(d, 0.0f, 1.0f); }
+    void clear(GLbitfield mask);
+    void color(const glm::vec4& c);
+    void normal(const glm::vec3& n) { current_normal_ = n; }
+    void client_state(GLenum array, bool on);
+    void vertex_pointer(GLint size, GLenum type, GLsizei stride, const void* p);
+    void normal_pointer(GLenum type, GLsizei stride, const void* p);
+    void color_pointer(GLint size, GLenum type, GLsizei stride, const void* p);
+    void draw_arrays(GLenum mode, GLint first, GLsizei count);
+    void draw_elements(GLenum mode, GLsizei count, GLenum type, const void* indices);
+    void flush();
+    void finish();
+
+private:
+    struct ArrayPointer {
+        bool enabled = false;
+        GLint size = 4;
+        GLenum type = GL_FLOAT;
+        GLsizei stride = 0;
+        const void* pointer = nullptr;
+    };
+    struct LightState {
+        bool enabled = false;
+        Light light;
+    };
+    struct ClipPlaneState {
+        bool enabled = false;
+        glm::vec4 object_plane{0.0f};  // as given
+        glm::mat4 modelview{1.0f};     // current when it was given
+    };
+    // Vertex data copied at the draw call (GL reads arrays at the call).
+    struct DrawStorage {
+        std::vector<glm::vec4> positions, colors;
+        std::vector<glm::vec3> normals;
+        std::vector<std::uint32_t> indices;
+    };
+    struct PendingFrame {
+        Frame frame;
+        std::vector<std::unique_ptr<DrawStorage>> storage;
+        Fence fence;
+    };
+
+    glm::mat4& top() { return mode_ == GL_MODELVIEW ? modelview_.back() : projection_.back(); }
+    bool record(GLenum mode, std::unique_ptr<DrawStorage> storage);
+    bool copy_vertices(std::size_t first, std::size_t count, DrawStorage& out);
+    DrawState current_state() const;
+    void submit_pending();
+    void reclaim(bool wait_all);
+
+    Device& device_;
+    Framebuffer& target_;
+    GLenum error_ = GL_NO_ERROR;
+
+    GLenum mode_ = GL_MODELVIEW;
+    std::vector<glm::mat4> modelview_{glm::mat4(1.0f)};
+    std::vector<glm::mat4> projection_{glm::mat4(1.0f)};
+
+    std::array<LightState, kMaxLights> lights_{};
+    Material front_{}, back_{};
+    LightModel light_model_{};
+    std::array<ClipPlaneState, kMaxClipPlanes> clip_planes_{};
+    bool lighting_ = false, cull_ = false, depth_test_ = false, blend_ = false;
+    bool normalize_ = false, rescale_ = false, color_material_ = false;
+    FrontFace front_face_ = FrontFace::CCW;
+    CullFace cull_mode_ = CullFace::Back;
+    ShadeModel shade_model_ = ShadeModel::Smooth;
+    CompareFunc depth_func_ = CompareFunc::Less;
+    bool depth_write_ = true;
+    BlendMode blend_mode_ = BlendMode::None;  // what glBlendFunc chose; applies when GL_BLEND is on
+    glm::vec4 clear_color_{0.0f};
+    float clear_depth_ = 1.0f;
+    glm::vec4 current_color_{1.0f};
+    glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};
+    ArrayPointer vertex_array_{}, normal_array_{}, color_array_{};
+
+    std::unique_ptr<PendingFrame> pending_;
+    std::deque<std::unique_ptr<PendingFrame>> in_flight_;
+};
+
+}  // namespace tessera::gles1

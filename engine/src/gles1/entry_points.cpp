@@ -1,0 +1,136 @@
+// The extern "C" GL entry points: each forwards to the calling thread's
+// current context (GL's model), or records GL_INVALID_OPERATION without one.
+#include "gles1/context.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace tessera::gles1 {
+
+namespace {
+thread_local Context* t_current = nullptr;
+thread_local GLenum t_no_context_error = GL_NO_ERROR;
+
+template <class F>
+void with_context(F&& f) {
+    if (t_current) f(*t_current);
+    else if (t_no_context_error == GL_NO_ERROR) t_no_context_error = GL_INVALID_OPERATION;
+}
+}  // namespace
+
+Context* create_context(Device& device, Framebuffer& target) { return new Context(device, target); }
+
+void destroy_context(Context* context) {
+    if (t_current == context) t_current = nullptr;
+    delete context;
+}
+
+void make_current(Context* context) { t_current = context; }
+Context* current_context() { return t_current; }
+
+}  // namespace tessera::gles1
+
+using tessera::gles1::Context;
+using tessera::gles1::with_context;
+
+extern "C" {
+
+void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) { with_context([&](Context& c) { c.viewport(x, y, w, h); }); }
+void glMatrixMode(GLenum mode) { with_context([&](Context& c) { c.matrix_mode(mode); }); }
+void glLoadIdentity(void) { with_context([&](Context& c) { c.load_matrix(glm::mat4(1.0f)); }); }
+void glLoadMatrixf(const GLfloat* m) { with_context([&](Context& c) { c.load_matrix(glm::make_mat4(m)); }); }
+void glMultMatrixf(const GLfloat* m) { with_context([&](Context& c) { c.mult_matrix(glm::make_mat4(m)); }); }
+void glPushMatrix(void) { with_context([&](Context& c) { c.push_matrix(); }); }
+void glPopMatrix(void) { with_context([&](Context& c) { c.pop_matrix(); }); }
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+    with_context([&](Context& c) { c.mult_matrix(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z))); });
+}
+void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
+    with_context([&](Context& c) {
+        if (x == 0.0f && y == 0.0f && z == 0.0f) return;  // GL: a zero axis is a no-op rotation
+        c.mult_matrix(glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::vec3(x, y, z)));
+    });
+}
+void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+    with_context([&](Context& c) { c.mult_matrix(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z))); });
+}
+void glFrustumf(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f) {
+    with_context([&](Context& c) {
+        if (n <= 0.0f || f <= 0.0f || l == r || b == t || n == f) return c.set_error(GL_INVALID_VALUE);
+        c.mult_matrix(glm::frustum(l, r, b, t, n, f));
+    });
+}
+void glOrthof(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f) {
+    with_context([&](Context& c) {
+        if (l == r || b == t || n == f) return c.set_error(GL_INVALID_VALUE);
+        c.mult_matrix(glm::ortho(l, r, b, t, n, f));
+    });
+}
+void glLightf(GLenum light, GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.light(light, pname, &param, 1); });
+}
+void glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) { c.light(light, pname, params, 4); });
+}
+void glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.material(face, pname, &param, 1); });
+}
+void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) { c.material(face, pname, params, 4); });
+}
+void glLightModelf(GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.light_model(pname, &param, 1); });
+}
+void glLightModelfv(GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) { c.light_model(pname, params, 4); });
+}
+void glShadeModel(GLenum mode) { with_context([&](Context& c) { c.shade_model(mode); }); }
+void glEnable(GLenum cap) { with_context([&](Context& c) { c.set_capability(cap, true); }); }
+void glDisable(GLenum cap) { with_context([&](Context& c) { c.set_capability(cap, false); }); }
+GLboolean glIsEnabled(GLenum cap) {
+    GLboolean r = GL_FALSE;
+    with_context([&](Context& c) { r = c.is_enabled(cap); });
+    return r;
+}
+void glFrontFace(GLenum mode) { with_context([&](Context& c) { c.front_face(mode); }); }
+void glCullFace(GLenum mode) { with_context([&](Context& c) { c.cull_face(mode); }); }
+void glClipPlanef(GLenum plane, const GLfloat* eq) { with_context([&](Context& c) { c.clip_plane(plane, eq); }); }
+void glDepthFunc(GLenum func) { with_context([&](Context& c) { c.depth_func(func); }); }
+void glDepthMask(GLboolean flag) { with_context([&](Context& c) { c.depth_mask(flag != GL_FALSE); }); }
+void glBlendFunc(GLenum s, GLenum d) { with_context([&](Context& c) { c.blend_func(s, d); }); }
+void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    with_context([&](Context& c) { c.clear_color({r, g, b, a}); });
+}
+void glClearDepthf(GLclampf d) { with_context([&](Context& c) { c.clear_depth(d); }); }
+void glClear(GLbitfield mask) { with_context([&](Context& c) { c.clear(mask); }); }
+void glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_context([&](Context& c) { c.color({r, g, b, a}); }); }
+void glNormal3f(GLfloat x, GLfloat y, GLfloat z) { with_context([&](Context& c) { c.normal({x, y, z}); }); }
+void glEnableClientState(GLenum a) { with_context([&](Context& c) { c.client_state(a, true); }); }
+void glDisableClientState(GLenum a) { with_context([&](Context& c) { c.client_state(a, false); }); }
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+    with_context([&](Context& c) { c.vertex_pointer(size, type, stride, p); });
+}
+void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
+    with_context([&](Context& c) { c.normal_pointer(type, stride, p); });
+}
+void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+    with_context([&](Context& c) { c.color_pointer(size, type, stride, p); });
+}
+void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+    with_context([&](Context& c) { c.draw_arrays(mode, first, count); });
+}
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+    with_context([&](Context& c) { c.draw_elements(mode, count, type, indices); });
+}
+void glFlush(void) { with_context([&](Context& c) { c.flush(); }); }
+void glFinish(void) { with_context([&](Context& c) { c.finish(); }); }
+GLenum glGetError(void) {
+    if (!tessera::gles1::t_current) {
+        const GLenum e = tessera::gles1::t_no_context_error;
+        tessera::gles1::t_no_context_error = GL_NO_ERROR;
+        return e;
+    }
+    return tessera::gles1::t_current->take_error();
+}
+
+}  // extern "C"
