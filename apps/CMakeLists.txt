@@ -1,3 +1,3 @@
-find_package(OpenImageIO REQUIRED)
 add_subdirectory(common)
 add_subdirectory(dump)
+add_subdirectory(examples)
