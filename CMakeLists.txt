@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TESSERA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TESSERA_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TESSERA_BUILD_APPS "Build the command-line tools" ON)
+option(TESSERA_BUILD_SHARED "Also build shared libraries (libtessera.so, libtessera_scene.so)" ON)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH
@@ -23,6 +24,7 @@ set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TesseraWarnings)
 include(TesseraIsa)
+include(TesseraLibrary)
 
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=${TESSERA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -39,6 +41,7 @@ endif()
 add_subdirectory(simd)
 add_subdirectory(engine)
 add_subdirectory(engine/scene)
+include(TesseraInstall)
 
 if(TESSERA_BUILD_APPS)
   add_subdirectory(apps)

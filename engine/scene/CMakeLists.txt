@@ -4,9 +4,14 @@ find_package(tinyobjloader REQUIRED)
 find_package(ZLIB REQUIRED)
 
 file(GLOB TESSERA_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tessera_scene ${TESSERA_SCENE_SOURCES})
-add_library(tessera::scene ALIAS tessera_scene)
-target_include_directories(tessera_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tessera_library(tessera_scene OUTPUT tessera_scene SOURCES ${TESSERA_SCENE_SOURCES})
+tessera_library_include(tessera_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tessera_scene_objects PUBLIC tessera_engine
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyobjloader::tinyobjloader ZLIB::ZLIB)
 target_link_libraries(tessera_scene PUBLIC tessera_engine
-  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader ZLIB::ZLIB)
-tessera_warnings(tessera_scene)
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyobjloader::tinyobjloader ZLIB::ZLIB)
+if(TARGET tessera_scene_shared)
+  target_link_libraries(tessera_scene_shared PUBLIC tessera_engine_shared
+    PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyobjloader::tinyobjloader ZLIB::ZLIB)
+endif()
+add_library(tessera::scene ALIAS tessera_scene)

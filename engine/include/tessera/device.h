@@ -12,6 +12,7 @@
 // - No global state: two Devices are independent.
 #pragma once
 
+#include <tessera/export.h>
 #include <tessera/framebuffer.h>
 #include <tessera/mesh.h>
 #include <tessera/state.h>
@@ -29,7 +30,7 @@ namespace tessera {
 
 // Instruction set the kernels use. Auto picks the best the CPU supports.
 enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2 };
-const char* to_string(SimdLevel level);
+TESSERA_API const char* to_string(SimdLevel level);
 
 struct DeviceOptions {
     int threads = 0;          // worker threads; 0 = all cores
@@ -64,7 +65,7 @@ struct FrameStats {
     std::uint64_t pixels_shaded = 0;      // fragments that passed coverage and depth
 };
 
-class Fence {
+class TESSERA_API Fence {
 public:
     Fence() = default;
     void wait();                 // blocks until the frame is done; rethrows its error
@@ -76,7 +77,7 @@ private:
     std::shared_ptr<State> state_;
 };
 
-class Device {
+class TESSERA_API Device {
 public:
     explicit Device(const DeviceOptions& options = {});
     ~Device();
@@ -99,6 +100,6 @@ private:
 };
 
 // Best level the running CPU supports.
-SimdLevel detect_simd_level();
+TESSERA_API SimdLevel detect_simd_level();
 
 }  // namespace tessera

@@ -7,12 +7,14 @@
 // glGetError codes at its boundary.
 #pragma once
 
+#include <tessera/export.h>
+
 #include <stdexcept>
 #include <string>
 
 namespace tessera {
 
-class Error : public std::runtime_error {
+class TESSERA_API Error : public std::runtime_error {
 public:
     explicit Error(const std::string& what) : std::runtime_error(what) {}
 };

@@ -7,6 +7,8 @@
 // channel, R first); depth is 32-bit float.
 #pragma once
 
+#include <tessera/export.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -16,7 +18,7 @@ namespace tessera {
 
 enum class PixelFormat : std::uint8_t { RGBA8 };
 
-class Framebuffer {
+class TESSERA_API Framebuffer {
 public:
     // Owned storage: width x height color (and depth, if with_depth).
     // Throws tessera::Error if width or height is outside 1..16384.

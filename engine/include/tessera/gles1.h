@@ -20,6 +20,7 @@
 #pragma once
 
 #include <tessera/device.h>
+#include <tessera/export.h>
 #include <tessera/framebuffer.h>
 
 #include <cstdint>
@@ -122,58 +123,58 @@ namespace tessera::gles1 {
 // outlive it. Destroying a context finishes its frames.
 class Context;
 
-Context* create_context(Device& device, Framebuffer& target);
-void destroy_context(Context* context);
+TESSERA_API Context* create_context(Device& device, Framebuffer& target);
+TESSERA_API void destroy_context(Context* context);
 // Makes `context` current on the calling thread (null: none).
-void make_current(Context* context);
-Context* current_context();
+TESSERA_API void make_current(Context* context);
+TESSERA_API Context* current_context();
 
 }  // namespace tessera::gles1
 
 // The GL calls act on the calling thread's current context; without one they
 // do nothing (glGetError returns GL_INVALID_OPERATION).
 extern "C" {
-void glViewport(GLint x, GLint y, GLsizei width, GLsizei height);
-void glMatrixMode(GLenum mode);
-void glLoadIdentity(void);
-void glLoadMatrixf(const GLfloat* m);
-void glMultMatrixf(const GLfloat* m);
-void glPushMatrix(void);
-void glPopMatrix(void);
-void glTranslatef(GLfloat x, GLfloat y, GLfloat z);
-void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
-void glScalef(GLfloat x, GLfloat y, GLfloat z);
-void glFrustumf(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
-void glOrthof(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
-void glLightf(GLenum light, GLenum pname, GLfloat param);
-void glLightfv(GLenum light, GLenum pname, const GLfloat* params);
-void glMaterialf(GLenum face, GLenum pname, GLfloat param);
-void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params);
-void glLightModelf(GLenum pname, GLfloat param);
-void glLightModelfv(GLenum pname, const GLfloat* params);
-void glShadeModel(GLenum mode);
-void glEnable(GLenum cap);
-void glDisable(GLenum cap);
-GLboolean glIsEnabled(GLenum cap);
-void glFrontFace(GLenum mode);
-void glCullFace(GLenum mode);
-void glClipPlanef(GLenum plane, const GLfloat* equation);
-void glDepthFunc(GLenum func);
-void glDepthMask(GLboolean flag);
-void glBlendFunc(GLenum sfactor, GLenum dfactor);
-void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
-void glClearDepthf(GLclampf depth);
-void glClear(GLbitfield mask);
-void glColor4f(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
-void glNormal3f(GLfloat nx, GLfloat ny, GLfloat nz);
-void glEnableClientState(GLenum array);
-void glDisableClientState(GLenum array);
-void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
-void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer);
-void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
-void glDrawArrays(GLenum mode, GLint first, GLsizei count);
-void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
-void glFlush(void);
-void glFinish(void);
-GLenum glGetError(void);
+TESSERA_API void glViewport(GLint x, GLint y, GLsizei width, GLsizei height);
+TESSERA_API void glMatrixMode(GLenum mode);
+TESSERA_API void glLoadIdentity(void);
+TESSERA_API void glLoadMatrixf(const GLfloat* m);
+TESSERA_API void glMultMatrixf(const GLfloat* m);
+TESSERA_API void glPushMatrix(void);
+TESSERA_API void glPopMatrix(void);
+TESSERA_API void glTranslatef(GLfloat x, GLfloat y, GLfloat z);
+TESSERA_API void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
+TESSERA_API void glScalef(GLfloat x, GLfloat y, GLfloat z);
+TESSERA_API void glFrustumf(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
+TESSERA_API void glOrthof(GLfloat left, GLfloat right, GLfloat bottom, GLfloat top, GLfloat zNear, GLfloat zFar);
+TESSERA_API void glLightf(GLenum light, GLenum pname, GLfloat param);
+TESSERA_API void glLightfv(GLenum light, GLenum pname, const GLfloat* params);
+TESSERA_API void glMaterialf(GLenum face, GLenum pname, GLfloat param);
+TESSERA_API void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params);
+TESSERA_API void glLightModelf(GLenum pname, GLfloat param);
+TESSERA_API void glLightModelfv(GLenum pname, const GLfloat* params);
+TESSERA_API void glShadeModel(GLenum mode);
+TESSERA_API void glEnable(GLenum cap);
+TESSERA_API void glDisable(GLenum cap);
+TESSERA_API GLboolean glIsEnabled(GLenum cap);
+TESSERA_API void glFrontFace(GLenum mode);
+TESSERA_API void glCullFace(GLenum mode);
+TESSERA_API void glClipPlanef(GLenum plane, const GLfloat* equation);
+TESSERA_API void glDepthFunc(GLenum func);
+TESSERA_API void glDepthMask(GLboolean flag);
+TESSERA_API void glBlendFunc(GLenum sfactor, GLenum dfactor);
+TESSERA_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+TESSERA_API void glClearDepthf(GLclampf depth);
+TESSERA_API void glClear(GLbitfield mask);
+TESSERA_API void glColor4f(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+TESSERA_API void glNormal3f(GLfloat nx, GLfloat ny, GLfloat nz);
+TESSERA_API void glEnableClientState(GLenum array);
+TESSERA_API void glDisableClientState(GLenum array);
+TESSERA_API void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+TESSERA_API void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer);
+TESSERA_API void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+TESSERA_API void glDrawArrays(GLenum mode, GLint first, GLsizei count);
+TESSERA_API void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
+TESSERA_API void glFlush(void);
+TESSERA_API void glFinish(void);
+TESSERA_API GLenum glGetError(void);
 }
