@@ -5,6 +5,17 @@
 // Chunks are set up in parallel, each into its own storage (no lock per
 // triangle); a tile walks the chunks in index order, so every pixel sees the
 // triangles in the order they were submitted whatever the thread count.
+//
+// Memory of a frame of N set-up triangles (records; a clipped triangle may
+// give several) touching E (tile, triangle) pairs in total, over R
+// (chunk, tile) pairs and T tiles, all kept and reused by later frames:
+//   N * sizeof(TriangleRecord)  (152 bytes: 3 edges of 16, box and reference
+//                                24, flags 4, 6 float planes of 12, padding)
+// + E * 8 bytes                (one uint64 bin entry: tile << 32 | record)
+// + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
+// A typical small triangle touches one tile: about 160 bytes per triangle.
+// setup_chunk allocates nothing once the chunks' vectors have grown to the
+// frame's size (they are cleared, never shrunk).
 #pragma once
 
 #include "setup/draw_setup.h"
@@ -43,6 +54,12 @@ public:
     // Adds to stats: triangles_in, _dropped, _culled, _clipped, _rejected, _drawn.
     void setup_chunk(std::size_t chunk, const DrawSetup& draw, const ShadedVertices& verts,
                      std::size_t tri_begin, std::size_t tri_end, FrameStats& stats);
+
+    // Ends the setup phase: builds the per-tile index over all chunks
+    // (O(entries + tiles)). Optional: the first tile_load() or
+    // rasterize_tile() of a frame calls it (thread-safe, once per frame).
+    // No setup_chunk() may follow it within the frame.
+    void finish_binning() const;
 
     const TargetInfo& target() const;
     int tiles_x() const;

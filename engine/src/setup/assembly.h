@@ -27,7 +27,7 @@ inline std::size_t triangle_count(const PrimitiveStream& s) {
 }
 
 inline std::array<std::uint32_t, 3> triangle_vertices(const PrimitiveStream& s, std::size_t t) {
-    std::size_t e[3];
+    std::size_t e[3] = {0, 0, 0};
     switch (s.primitive) {
         case Primitive::Triangles: e[0] = 3 * t; e[1] = 3 * t + 1; e[2] = 3 * t + 2; break;
         case Primitive::TriangleStrip:

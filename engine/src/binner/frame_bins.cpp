@@ -1,0 +1,150 @@
+#include "binner/frame_bins_impl.h"
+
+#include "setup/primitive_setup.h"
+#include "setup/raster_limits.h"
+#include "setup/triangle_setup.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace tessera::detail {
+
+namespace {
+
+// Appends the (tile, record) entries of one record: every tile of its pixel
+// box that is not entirely outside one of its edges (exact corner test: the
+// tile's pixel center that maximizes the edge function).
+void bin_record(const FrameBins::Impl& im, const TriangleRecord& r, std::uint32_t index,
+                std::vector<std::uint64_t>& entries) {
+    const int shift = im.tile_shift;
+    const int tx0 = r.x0 >> shift, tx1 = (r.x1 - 1) >> shift;
+    const int ty0 = r.y0 >> shift, ty1 = (r.y1 - 1) >> shift;
+    if (tx0 == tx1 && ty0 == ty1) {
+        entries.push_back((std::uint64_t(std::uint32_t(ty0 * im.tiles_x + tx0)) << 32) | index);
+        return;
+    }
+    const int size = 1 << shift;
+    for (int ty = ty0; ty <= ty1; ++ty) {
+        const std::int64_t py0 = std::max(ty * size, r.y0), py1 = std::min(ty * size + size, r.y1) - 1;
+        for (int tx = tx0; tx <= tx1; ++tx) {
+            const std::int64_t px0 = std::max(tx * size, r.x0), px1 = std::min(tx * size + size, r.x1) - 1;
+            bool outside = false;
+            for (const EdgeFunction& e : r.edge) {
+                const std::int64_t x = e.a > 0 ? px1 : px0, y = e.b > 0 ? py1 : py0;
+                if (edge_at(e, x * kSubpixelOne, y * kSubpixelOne) < 0) {
+                    outside = true;
+                    break;
+                }
+            }
+            if (!outside) entries.push_back((std::uint64_t(std::uint32_t(ty * im.tiles_x + tx)) << 32) | index);
+        }
+    }
+}
+
+}  // namespace
+
+FrameBins::FrameBins() : impl_(std::make_unique<Impl>()) {}
+FrameBins::~FrameBins() = default;
+
+void FrameBins::begin_frame(const TargetInfo& target) {
+    Impl& im = *impl_;
+    im.target = target;
+    im.tile_shift = std::countr_zero(static_cast<unsigned>(target.tile_size));
+    im.tiles_x = (target.width + target.tile_size - 1) >> im.tile_shift;
+    im.tiles_y = (target.height + target.tile_size - 1) >> im.tile_shift;
+    im.chunk_count = 0;
+    im.finalized.store(false, std::memory_order_relaxed);
+}
+
+std::size_t FrameBins::add_chunks(std::size_t n) {
+    Impl& im = *impl_;
+    const std::size_t first = im.chunk_count;
+    im.chunk_count += n;
+    while (im.chunk_pool.size() < im.chunk_count) im.chunk_pool.push_back(std::make_unique<BinChunk>());
+    for (std::size_t c = first; c < im.chunk_count; ++c) {
+        BinChunk& ch = *im.chunk_pool[c];
+        ch.draw = nullptr;
+        ch.records.clear();
+        ch.entries.clear();
+    }
+    return first;
+}
+
+void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const ShadedVertices& verts,
+                            std::size_t tri_begin, std::size_t tri_end, FrameStats& stats) {
+    Impl& im = *impl_;
+    BinChunk& ch = *im.chunk_pool[chunk];
+    ch.draw = &draw;
+    ch.records.clear();
+    ch.entries.clear();
+    const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
+    stats.triangles_in += tri_end - tri_begin;
+    TriangleRecord pieces[kMaxTrianglesPerPrimitive];
+    for (std::size_t t = tri_begin; t < tri_end; ++t) {
+        const int n = setup_primitive(ctx, t, pieces, stats);
+        for (int i = 0; i < n; ++i) {
+            const auto index = static_cast<std::uint32_t>(ch.records.size());
+            ch.records.push_back(pieces[i]);
+            bin_record(im, pieces[i], index, ch.entries);
+        }
+    }
+    // Keys are unique, so this sort is stable: per tile, records stay in order.
+    std::sort(ch.entries.begin(), ch.entries.end());
+}
+
+void FrameBins::Impl::finalize() {
+    std::lock_guard<std::mutex> lock(finalize_mutex);
+    if (finalized.load(std::memory_order_relaxed)) return;
+    const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
+    tile_begin.assign(tiles + 1, 0);
+    load.assign(tiles, 0);
+    // Pass 1: runs and triangles per tile.
+    for (std::size_t c = 0; c < chunk_count; ++c) {
+        const std::vector<std::uint64_t>& e = chunk_pool[c]->entries;
+        for (std::size_t i = 0; i < e.size();) {
+            const std::uint32_t tile = std::uint32_t(e[i] >> 32);
+            std::size_t j = i + 1;
+            while (j < e.size() && std::uint32_t(e[j] >> 32) == tile) ++j;
+            ++tile_begin[tile + 1];
+            load[tile] += std::uint32_t(j - i);
+            i = j;
+        }
+    }
+    for (std::size_t t = 0; t < tiles; ++t) tile_begin[t + 1] += tile_begin[t];
+    runs.resize(tile_begin[tiles]);
+    // Pass 2: fill, chunks in index (= submission) order. `load` is reused as
+    // the write cursor and rebuilt from the runs afterwards.
+    std::vector<std::uint32_t>& cursor = load;
+    for (std::size_t t = 0; t < tiles; ++t) cursor[t] = tile_begin[t];
+    for (std::size_t c = 0; c < chunk_count; ++c) {
+        const std::vector<std::uint64_t>& e = chunk_pool[c]->entries;
+        for (std::size_t i = 0; i < e.size();) {
+            const std::uint32_t tile = std::uint32_t(e[i] >> 32);
+            std::size_t j = i + 1;
+            while (j < e.size() && std::uint32_t(e[j] >> 32) == tile) ++j;
+            runs[cursor[tile]++] = TileRun{std::uint32_t(c), std::uint32_t(i), std::uint32_t(j)};
+            i = j;
+        }
+    }
+    for (std::size_t t = 0; t < tiles; ++t) {
+        std::uint32_t n = 0;
+        for (std::uint32_t k = tile_begin[t]; k < tile_begin[t + 1]; ++k) n += runs[k].end - runs[k].begin;
+        load[t] = n;
+    }
+    finalized.store(true, std::memory_order_release);
+}
+
+void FrameBins::finish_binning() const {
+    if (!impl_->finalized.load(std::memory_order_acquire)) impl_->finalize();
+}
+
+const TargetInfo& FrameBins::target() const { return impl_->target; }
+int FrameBins::tiles_x() const { return impl_->tiles_x; }
+int FrameBins::tiles_y() const { return impl_->tiles_y; }
+
+std::size_t FrameBins::tile_load(int tile) const {
+    finish_binning();
+    return impl_->load[static_cast<std::size_t>(tile)];
+}
+
+}  // namespace tessera::detail

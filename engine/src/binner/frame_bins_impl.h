@@ -1,0 +1,56 @@
+// FrameBins' storage (see frame_bins.h for the memory budget).
+//
+// Per chunk (filled by one task, no locks): the triangle records and the
+// (tile, record) bin entries, sorted by tile at the end of setup_chunk. After
+// setup, finalize() builds one index over all chunks: for every tile the
+// list of (chunk, entry range) runs in chunk order, so a tile replays its
+// triangles in submission order (pipeline.md 7). Everything is kept in
+// vectors that are cleared, never shrunk, so steady-state frames allocate
+// nothing.
+#pragma once
+
+#include "binner/frame_bins.h"
+#include "setup/triangle_record.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace tessera::detail {
+
+struct BinChunk {
+    const DrawSetup* draw = nullptr;
+    std::vector<TriangleRecord> records;
+    // (tile << 32) | record index; sorted after setup, which keeps the
+    // records of one tile in submission order (indices grow with it).
+    std::vector<std::uint64_t> entries;
+};
+
+// A run of entries of one chunk that belong to one tile.
+struct TileRun {
+    std::uint32_t chunk;
+    std::uint32_t begin, end;  // into BinChunk::entries
+};
+
+struct FrameBins::Impl {
+    TargetInfo target;
+    int tiles_x = 0, tiles_y = 0;
+    int tile_shift = 6;  // log2(tile_size)
+
+    std::vector<std::unique_ptr<BinChunk>> chunk_pool;  // grows only; [0, chunk_count) in use
+    std::size_t chunk_count = 0;
+
+    // Built by finalize(): runs of tile t are runs[tile_begin[t] .. tile_begin[t+1]).
+    std::vector<std::uint32_t> tile_begin;
+    std::vector<TileRun> runs;
+    std::vector<std::uint32_t> load;  // triangles per tile
+
+    std::mutex finalize_mutex;
+    std::atomic<bool> finalized{false};
+
+    void finalize();  // idempotent, thread-safe
+};
+
+}  // namespace tessera::detail

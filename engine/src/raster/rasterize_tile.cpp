@@ -1,0 +1,74 @@
+// rasterize_tile (frame_bins.h): clear the tile, then replay its bins in
+// submission order through the kernels chosen per draw state.
+#include "binner/frame_bins_impl.h"
+#include "raster/raster_kernels.h"
+
+#include <tessera/framebuffer.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace tessera::detail {
+
+namespace {
+
+PixelState pixel_state(const DrawSetup& d, bool has_depth) {
+    PixelState ps;
+    ps.smooth = d.shade_model == ShadeModel::Smooth;
+    ps.depth_test = d.depth_test && has_depth;  // no depth buffer: the test always passes, nothing is written
+    ps.depth_write = d.depth_write;
+    ps.depth_func = d.depth_func;
+    ps.blend = d.blend;
+    return ps;
+}
+
+void clear_tile(const ClearState& clear, const TileTarget& tt) {
+    std::uint32_t pixel;
+    std::memcpy(&pixel, clear.color, 4);
+    for (int y = tt.y0; y < tt.y1; ++y) {
+        auto* row = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride);
+        std::fill(row + tt.x0, row + tt.x1, pixel);
+        if (tt.depth) {
+            float* d = tt.depth + std::size_t(y) * tt.depth_stride;
+            std::fill(d + tt.x0, d + tt.x1, clear.depth);
+        }
+    }
+}
+
+}  // namespace
+
+void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb, SimdLevel level,
+                    FrameStats& stats) {
+    bins.finish_binning();
+    const FrameBins::Impl& im = bins.impl();
+    const int size = 1 << im.tile_shift;
+    TileTarget tt;
+    tt.color = fb.color_row(0);
+    tt.color_stride = fb.stride_bytes();
+    tt.depth = fb.depth();
+    tt.depth_stride = std::size_t(fb.width());
+    tt.x0 = (tile % im.tiles_x) * size;
+    tt.y0 = (tile / im.tiles_x) * size;
+    tt.x1 = std::min(tt.x0 + size, std::min(fb.width(), im.target.width));
+    tt.y1 = std::min(tt.y0 + size, std::min(fb.height(), im.target.height));
+    if (clear.clear) clear_tile(clear, tt);
+
+    std::uint64_t written = 0;
+    const std::size_t t = static_cast<std::size_t>(tile);
+    const DrawSetup* last_draw = nullptr;
+    DrawTrianglesFn draw = nullptr;
+    PixelState ps;
+    for (std::uint32_t k = im.tile_begin[t]; k < im.tile_begin[t + 1]; ++k) {
+        const TileRun& run = im.runs[k];
+        const BinChunk& chunk = *im.chunk_pool[run.chunk];
+        if (chunk.draw != last_draw) {  // consecutive chunks usually share a draw
+            last_draw = chunk.draw;
+            ps = pixel_state(*chunk.draw, tt.depth != nullptr);
+            draw = select_draw_triangles(level, ps);
+        }
+        written += draw(chunk.records.data(), chunk.entries.data() + run.begin, run.end - run.begin, ps, tt);
+    }
+    stats.pixels_shaded += written;
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,122 @@
+#include "setup/primitive_setup.h"
+
+#include "setup/assembly.h"
+
+#include <cmath>
+
+namespace tessera::detail {
+
+namespace {
+
+// Planes that need a real clip when crossed (clip.h): all but the frustum x/y
+// planes, which the guard band makes unnecessary.
+constexpr std::uint32_t kRealClipMask = ~kFrustumXYMask;
+
+bool is_finite4(const float* v) {
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+}
+
+bool culled(const DrawSetup& d, bool front) {
+    switch (d.cull_face) {
+        case CullFace::None: return false;
+        case CullFace::Back: return !front;
+        case CullFace::Front: return front;
+        case CullFace::FrontAndBack: return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVertices& verts, int width, int height) {
+    PrimitiveContext ctx;
+    ctx.draw = &draw;
+    ctx.verts = &verts;
+    ctx.viewport = make_viewport(width, height);
+    // |x_w| reaches width + kGuardBandPixels at x = g * w: g = 1 + 2 G / width.
+    ctx.clip_space.guard_x = float(1.0 + 2.0 * double(kGuardBandPixels) / double(width));
+    ctx.clip_space.guard_y = float(1.0 + 2.0 * double(kGuardBandPixels) / double(height));
+    ctx.clip_space.user_planes = draw.clip_plane_count;
+    ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;
+    ctx.smooth = draw.shade_model == ShadeModel::Smooth;
+    return ctx;
+}
+
+int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats) {
+    const DrawSetup& draw = *ctx.draw;
+    const ShadedVertices& sv = *ctx.verts;
+    const std::array<std::uint32_t, 3> idx = triangle_vertices(draw.primitives, t);
+
+    ClipVertex poly[kMaxClipVertices];
+    std::uint32_t code_and = ~0u, code_or = 0;
+    for (int i = 0; i < 3; ++i) {
+        ClipVertex& c = poly[i];
+        const std::size_t k = idx[i];
+        for (float& f : c.v) f = 0.0f;
+        for (int j = 0; j < 4; ++j) c.v[ClipVertex::kPos + j] = sv.clip[j][k];
+        if (!is_finite4(c.v + ClipVertex::kPos)) {  // pipeline.md 3: dropped and counted
+            ++stats.triangles_dropped;
+            return 0;
+        }
+        for (int j = 0; j < 4; ++j) c.v[ClipVertex::kFront + j] = sv.front[j][k];
+        if (ctx.two_sided)
+            for (int j = 0; j < 4; ++j) c.v[ClipVertex::kBack + j] = sv.back[j][k];
+        for (int p = 0; p < ctx.clip_space.user_planes; ++p) c.v[ClipVertex::kDist + p] = sv.clip_dist[p][k];
+        const std::uint32_t code = clip_outcode(c, ctx.clip_space);
+        code_and &= code;
+        code_or |= code;
+    }
+    if (code_and != 0) {  // entirely outside one plane
+        ++stats.triangles_clipped;
+        ++stats.triangles_rejected;
+        return 0;
+    }
+
+    // Flat shading takes the provoking (last) vertex of the ORIGINAL triangle.
+    float flat_front[4], flat_back[4];
+    for (int j = 0; j < 4; ++j) {
+        flat_front[j] = poly[2].v[ClipVertex::kFront + j];
+        flat_back[j] = poly[2].v[ClipVertex::kBack + j];
+    }
+
+    int n = 3;
+    const std::uint32_t planes = code_or & kRealClipMask;
+    if (planes != 0) {
+        ++stats.triangles_clipped;
+        ClipVertex scratch[kMaxClipVertices];
+        n = clip_polygon(poly, n, planes, ctx.clip_space, scratch);
+        if (n < 3) return 0;
+    }
+
+    WindowVertex wv[kMaxClipVertices];
+    for (int i = 0; i < n; ++i) {
+        const float* p = poly[i].v + ClipVertex::kPos;
+        if (!(p[3] >= kMinW)) return 0;  // rounding in a degenerate clip: nothing sensible to draw
+        wv[i] = to_window(p[0], p[1], p[2], p[3], ctx.viewport);
+    }
+
+    // The polygon is convex: a fan from vertex 0 keeps its winding.
+    int records = 0;
+    bool any_kept = false;
+    for (int i = 1; i + 1 < n; ++i) {
+        const WindowVertex tri[3] = {wv[0], wv[i], wv[i + 1]};
+        const std::int64_t area2 = signed_area2(tri[0], tri[1], tri[2]);
+        if (area2 == 0) continue;  // zero area: no pixels (pipeline.md 4)
+        const bool front = (area2 > 0) != (draw.front_face == FrontFace::CW);
+        if (culled(draw, front)) continue;
+        any_kept = true;
+        const bool back_colors = ctx.two_sided && !front;
+        const int base = back_colors ? ClipVertex::kBack : ClipVertex::kFront;
+        const float* colors[3] = {poly[0].v + base, poly[i].v + base, poly[i + 1].v + base};
+        if (setup_triangle(tri, area2, colors, back_colors ? flat_back : flat_front, ctx.smooth, ctx.viewport,
+                           out[records]))
+            ++records;
+    }
+    if (any_kept)
+        ++stats.triangles_drawn;
+    else
+        ++stats.triangles_culled;
+    return records;
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,42 @@
+// Primitive setup of one assembled triangle (pipeline.md 3-6): drop
+// non-finite vertices, trivially reject or accept, clip only against the
+// planes that matter, then per resulting triangle: viewport transform,
+// snapping, culling by the snapped signed area, two-sided color choice and
+// window-space setup into TriangleRecords.
+#pragma once
+
+#include "setup/clip.h"
+#include "setup/draw_setup.h"
+#include "setup/raster_limits.h"
+#include "setup/triangle_record.h"
+#include "setup/triangle_setup.h"
+#include "vertex/shaded_vertices.h"
+
+#include <tessera/device.h>
+
+#include <cstddef>
+
+namespace tessera::detail {
+
+// Per-draw constants of setup.
+struct PrimitiveContext {
+    const DrawSetup* draw = nullptr;
+    const ShadedVertices* verts = nullptr;
+    Viewport viewport;
+    ClipSpace clip_space;
+    bool two_sided = false;  // back-facing triangles take verts->back
+    bool smooth = true;
+};
+
+PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVertices& verts, int width, int height);
+
+// A clipped triangle becomes a fan of at most this many triangles.
+inline constexpr int kMaxTrianglesPerPrimitive = kMaxClipVertices - 2;
+
+// Sets up triangle `t` of the draw into out[0 .. returned count). Adds to
+// stats: triangles_dropped, _culled, _clipped, _rejected, _drawn (not
+// triangles_in). A triangle counts as drawn if at least one of its pieces
+// survives culling, even when it covers no pixel center (then no record).
+int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats);
+
+}  // namespace tessera::detail

@@ -1,0 +1,129 @@
+#include "setup/triangle_setup.h"
+
+#include "setup/raster_limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+
+namespace tessera::detail {
+
+Viewport make_viewport(int width, int height) {
+    Viewport vp;
+    vp.width = width;
+    vp.height = height;
+    vp.half_width = float(width) * 0.5f;
+    vp.half_height = float(height) * 0.5f;
+    return vp;
+}
+
+namespace {
+
+// llvmpipe's subpixel snap with its 0.5 pixel offset: pixel centers land on
+// integer multiples of 256. Default FP rounding = nearest, ties to even.
+// The clamp is a safety net only: vertices within the guard band are far
+// inside it (raster_limits.h), but it keeps a numerically degenerate clip
+// result from overflowing the conversion.
+std::int32_t snap(float window_coord) {
+    constexpr float kLimit = float(kMaxSnapped);
+    const float s = std::nearbyint((window_coord - 0.5f) * float(kSubpixelOne));
+    return static_cast<std::int32_t>(std::clamp(s, -kLimit, kLimit));
+}
+
+// Plane through three (x, y, value) points, in pixel units, evaluated
+// relative to the reference pixel. Double precision: setup is per triangle,
+// and the guard band reaches 2^21 pixels.
+AttributePlane make_plane(const double px[3], const double py[3], const double val[3], double inv_area2, double rx,
+                          double ry) {
+    const double dx1 = px[1] - px[0], dy1 = py[1] - py[0];
+    const double dx2 = px[2] - px[0], dy2 = py[2] - py[0];
+    const double da1 = val[1] - val[0], da2 = val[2] - val[0];
+    const double ddx = (da1 * dy2 - da2 * dy1) * inv_area2;
+    const double ddy = (da2 * dx1 - da1 * dx2) * inv_area2;
+    const double v0 = val[0] + ddx * (rx - px[0]) + ddy * (ry - py[0]);
+    return AttributePlane{float(v0), float(ddx), float(ddy)};
+}
+
+}  // namespace
+
+WindowVertex to_window(float x, float y, float z, float w, const Viewport& vp) {
+    // pipeline.md 6: x_w = (x_ndc + 1) * width/2, in float.
+    const float xw = (x / w + 1.0f) * vp.half_width;
+    const float yw = (y / w + 1.0f) * vp.half_height;
+    const float zw = (z / w + 1.0f) * 0.5f;
+    return WindowVertex{snap(xw), snap(yw), zw, w};
+}
+
+EdgeFunction make_edge(std::int32_t px, std::int32_t py, std::int32_t qx, std::int32_t qy) {
+    EdgeFunction e;
+    e.a = py - qy;
+    e.b = qx - px;
+    e.c = -(std::int64_t(e.a) * px + std::int64_t(e.b) * py);
+    const bool inclusive = e.a > 0 || (e.a == 0 && e.b > 0);
+    if (!inclusive) e.c -= 1;  // E_raw > 0  <=>  E_raw - 1 >= 0 (integers)
+    return e;
+}
+
+bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float* const colors_in[3],
+                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out) {
+    WindowVertex v[3] = {v_in[0], v_in[1], v_in[2]};
+    const float* colors[3] = {colors_in[0], colors_in[1], colors_in[2]};
+    if (area2 < 0) {  // make it counterclockwise: coverage does not depend on the winding
+        std::swap(v[1], v[2]);
+        std::swap(colors[1], colors[2]);
+        area2 = -area2;
+    }
+
+    // Pixels (i, j) with min <= 256 i <= max: ceil and floor by arithmetic shifts.
+    const std::int32_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
+    const std::int32_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
+    out.x0 = std::max((min_x + kSubpixelOne - 1) >> kSubpixelBits, 0);
+    out.y0 = std::max((min_y + kSubpixelOne - 1) >> kSubpixelBits, 0);
+    out.x1 = std::min((max_x >> kSubpixelBits) + 1, vp.width);
+    out.y1 = std::min((max_y >> kSubpixelBits) + 1, vp.height);
+    if (out.x0 >= out.x1 || out.y0 >= out.y1) return false;
+
+    out.flags = 0;
+    bool small = true;
+    for (int i = 0; i < 3; ++i) {
+        const WindowVertex& p = v[i];
+        const WindowVertex& q = v[i == 2 ? 0 : i + 1];
+        out.edge[i] = make_edge(p.x, p.y, q.x, q.y);
+        small = small && std::int64_t(std::abs(out.edge[i].a)) + std::abs(out.edge[i].b) <= kMaxEdgeSum32;
+    }
+    if (small) out.flags |= kTriangleSmallEdges;
+
+    out.ref_x = out.x0;
+    out.ref_y = out.y0;
+    const double rx = out.ref_x, ry = out.ref_y;
+    double px[3], py[3];
+    for (int i = 0; i < 3; ++i) {
+        px[i] = double(v[i].x) / kSubpixelOne;
+        py[i] = double(v[i].y) / kSubpixelOne;
+    }
+    const double inv_area2 = double(kSubpixelOne) * double(kSubpixelOne) / double(area2);
+
+    const double z[3] = {v[0].z, v[1].z, v[2].z};
+    out.z = make_plane(px, py, z, inv_area2, rx, ry);
+
+    if (!smooth) {
+        out.q = AttributePlane{1.0f, 0.0f, 0.0f};
+        for (int k = 0; k < 4; ++k) out.color[k] = AttributePlane{flat_color[k], 0.0f, 0.0f};
+        return true;
+    }
+    // Perspective-correct colors: interpolate c/w and 1/w linearly in window
+    // space. Both are scaled by w_min so they stay near 1 (no overflow for
+    // tiny w; the scale cancels in the per-pixel division).
+    const double w_min = std::min({double(v[0].w), double(v[1].w), double(v[2].w)});
+    double q[3];
+    for (int i = 0; i < 3; ++i) q[i] = w_min / double(v[i].w);
+    out.q = make_plane(px, py, q, inv_area2, rx, ry);
+    for (int k = 0; k < 4; ++k) {
+        const double cq[3] = {colors[0][k] * q[0], colors[1][k] * q[1], colors[2][k] * q[2]};
+        out.color[k] = make_plane(px, py, cq, inv_area2, rx, ry);
+    }
+    return true;
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,53 @@
+// Window-space triangle setup (pipeline.md 6): viewport transform, snapping
+// to the 1/256-pixel grid, signed area, edge functions with the fill rule,
+// bounding box and attribute planes.
+#pragma once
+
+#include "setup/triangle_record.h"
+
+#include <cstdint>
+
+namespace tessera::detail {
+
+struct Viewport {
+    int width = 0, height = 0;
+    float half_width = 0.0f, half_height = 0.0f;  // width / 2, height / 2 (exact in float)
+};
+
+Viewport make_viewport(int width, int height);
+
+// A vertex after perspective division and snapping.
+struct WindowVertex {
+    std::int32_t x, y;  // snapped: round_to_nearest_even((x_w - 0.5) * 256), pixel centers are integers * 256
+    float z;            // z_w = (z_ndc + 1) / 2
+    float w;            // clip w (> 0 after clipping)
+};
+
+// x_w = (x/w + 1) * width/2 etc., computed in float as pipeline.md 6 writes
+// it, then snapped as llvmpipe does. Precondition: w >= kMinW and the vertex
+// within the guard band (raster_limits.h), so the snapped values fit.
+WindowVertex to_window(float x, float y, float z, float w, const Viewport& vp);
+
+// Twice the signed area in snapped units (exact): > 0 counterclockwise.
+inline std::int64_t signed_area2(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
+    return std::int64_t(b.x - a.x) * std::int64_t(c.y - a.y) - std::int64_t(c.x - a.x) * std::int64_t(b.y - a.y);
+}
+
+// The inner side of edge p -> q of a counterclockwise triangle, with the
+// fill rule folded in: a center exactly on the edge is inside only for a
+// left edge (interior at larger x: a > 0) or a horizontal bottom edge
+// (interior at larger y: a == 0, b > 0).
+EdgeFunction make_edge(std::int32_t px, std::int32_t py, std::int32_t qx, std::int32_t qy);
+
+inline std::int64_t edge_at(const EdgeFunction& e, std::int64_t x, std::int64_t y) {
+    return std::int64_t(e.a) * x + std::int64_t(e.b) * y + e.c;
+}
+
+// Fills `out` for the triangle v[0..2] (area2 != 0, either winding) with
+// per-vertex colors colors[i][0..3] (smooth) or the constant flat_color.
+// Returns false if no pixel center of the viewport can be covered (the
+// bounding box is empty), in which case `out` is not usable.
+bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
+                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out);
+
+}  // namespace tessera::detail
