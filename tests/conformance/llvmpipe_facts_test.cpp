@@ -127,5 +127,46 @@ TEST(LlvmpipeFacts, ColorsArePerspectiveCorrect) {
     EXPECT_GT(max_affine, 50.0);
 }
 
+
+TEST(LlvmpipeFacts, UnlitVertexColorsAreClampedBeforeInterpolation) {
+    // A smooth rectangle from red = 3 (left) to red = -1 (right): clamping
+    // per vertex gives the ramp 1 -> 0 (0.5 in the middle); interpolating
+    // first would give 1 over the left half.
+    scene::Scene s = pixel_scene(64, 4);
+    std::vector<glm::vec4> pos, col;
+    add_rect(pos, col, 0, 0, 64, 4, {0, 0, 0, 1});
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        col[i] = pos[i].x == 0 ? glm::vec4(3, 0, 0, 1) : glm::vec4(-1, 0, 0, 1);
+    s.objects.push_back(unlit_triangles(s, pos, col, true));
+    const std::vector<std::uint8_t> img = render_with_osmesa(s);
+    const int mid = pixel_at(img, 64, 4, 31, 2).r;
+    std::printf("clamping: red at x = 31.5 of a 3 -> -1 ramp is %d (clamp then interpolate: %d)\n", mid,
+                round_even(1.0f - 31.5f / 64.0f));
+    EXPECT_NEAR(mid, round_even(1.0f - 31.5f / 64.0f), 1);
+}
+
+TEST(LlvmpipeFacts, ColorMaterialTakesTheUnclampedColor) {
+    // GL 1.x does not clamp the current color: with color_material, a color
+    // of 2 lit by a diffuse light of 0.3 gives 0.6, not 0.3. (pipeline.md
+    // only says vertex colors are clamped before interpolation; the
+    // conformance scenes keep color-material colors inside [0, 1].)
+    scene::Scene s = pixel_scene(8, 8);
+    s.light_model.ambient = {0, 0, 0, 1};
+    Light l;
+    l.diffuse = {0.3f, 0.3f, 0.3f, 1};
+    s.world_lights.push_back(l);
+    std::vector<glm::vec4> pos, col;
+    add_rect(pos, col, 0, 0, 8, 8, {2, 2, 2, 1});
+    scene::Object o = unlit_triangles(s, pos, col);
+    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
+    o.state.lighting = true;
+    o.state.color_material = true;
+    o.state.light_count = 1;
+    s.objects.push_back(o);
+    const int got = pixel_at(render_with_osmesa(s), 8, 8, 4, 4).r;
+    std::printf("color material: color 2 x diffuse light 0.3 -> %d (unclamped 153, clamped 76)\n", got);
+    EXPECT_EQ(got, 153);
+}
+
 }  // namespace
 }  // namespace tessera::conformance
