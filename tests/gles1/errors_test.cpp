@@ -1,0 +1,119 @@
+// GL ES 1.1 error semantics of the facade: the first error sticks until
+// glGetError reads it, and an erroneous call changes nothing.
+#include <tessera/gles1.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+namespace {
+
+class Gles1 : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ctx_ = tessera::gles1::create_context(device_, fb_);
+        tessera::gles1::make_current(ctx_);
+    }
+    void TearDown() override { tessera::gles1::destroy_context(ctx_); }
+
+    std::array<std::uint8_t, 4> pixel(int x, int y) const {
+        const std::uint8_t* p = fb_.color_row(y) + 4 * x;
+        return {p[0], p[1], p[2], p[3]};
+    }
+    void draw_full_screen_quad() {
+        static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, quad);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    }
+
+    tessera::Device device_;
+    tessera::Framebuffer fb_{16, 16};
+    tessera::gles1::Context* ctx_ = nullptr;
+};
+
+TEST_F(Gles1, FirstErrorSticksUntilRead) {
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glEnable(0x1234);              // GL_INVALID_ENUM
+    glMatrixMode(GL_MODELVIEW);
+    glPopMatrix();                 // GL_STACK_UNDERFLOW, but the first error wins
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(Gles1, MatrixStackLimits) {
+    glMatrixMode(GL_PROJECTION);
+    for (int i = 0; i < 3; ++i) glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
+    for (int i = 0; i < 3; ++i) glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_UNDERFLOW));
+}
+
+TEST_F(Gles1, InvalidValuesAreRejectedAndChangeNothing) {
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 120.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 129.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glLightf(GL_LIGHT0 + 8, GL_SPOT_CUTOFF, 10.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glDrawArrays(GL_TRIANGLES, 0, -1);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glClear(0x80000000u);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glBlendFunc(GL_ONE, GL_SRC_ALPHA);  // a pair tessera does not implement
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+}
+
+TEST_F(Gles1, ClearAndDrawReachTheFramebuffer) {
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    EXPECT_EQ(pixel(3, 3)[2], 255);
+    glColor4f(1, 0, 0, 1);
+    draw_full_screen_quad();
+    glFinish();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(pixel(3, 3)[0], 255);
+    EXPECT_EQ(pixel(3, 3)[2], 0);
+}
+
+TEST_F(Gles1, VertexArraysAreReadAtTheDrawCall) {
+    GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor4f(0, 1, 0, 1);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, quad);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    for (GLfloat& v : quad) v *= 0.0f;  // changing the array after the call must not matter
+    glFinish();
+    EXPECT_EQ(pixel(0, 0)[1], 255);
+    EXPECT_EQ(pixel(15, 15)[1], 255);
+}
+
+TEST_F(Gles1, EnableStateIsQueryable) {
+    EXPECT_EQ(glIsEnabled(GL_LIGHTING), GL_FALSE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT3);
+    EXPECT_EQ(glIsEnabled(GL_LIGHTING), GL_TRUE);
+    EXPECT_EQ(glIsEnabled(GL_LIGHT3), GL_TRUE);
+    glDisable(GL_LIGHT3);
+    EXPECT_EQ(glIsEnabled(GL_LIGHT3), GL_FALSE);
+}
+
+TEST(Gles1NoContext, CallsWithoutAContextSetInvalidOperation) {
+    tessera::gles1::make_current(nullptr);
+    glEnable(GL_LIGHTING);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
