@@ -147,6 +147,8 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         }
     });
 
+    bins_.finish_binning();
+
     // 3. Rasterization: heavy tiles first, so the last task to finish is short.
     ClearState clear;
     clear.clear = frame.clear;
