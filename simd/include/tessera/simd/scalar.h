@@ -100,6 +100,14 @@ struct vreal1 {
     // Lane k = base[k * stride + component]: one field of consecutive AoS records.
     static vreal1 load_soa(const T* base, int /*stride*/, int component) { return vreal1(base[component]); }
 
+    // One AoS record of 4 (or 3) values into SoA lanes, as the wide lanes do for 4 or 8 records.
+    friend void load_aos4(const T* p, vreal1& x, vreal1& y, vreal1& z, vreal1& w) {
+        x = vreal1(p[0]), y = vreal1(p[1]), z = vreal1(p[2]), w = vreal1(p[3]);
+    }
+    friend void load_aos3(const T* p, vreal1& x, vreal1& y, vreal1& z) {
+        x = vreal1(p[0]), y = vreal1(p[1]), z = vreal1(p[2]);
+    }
+
     friend void store(T* p, vreal1 a) { *p = a.v; }
     friend void storeu(T* p, vreal1 a) { *p = a.v; }
     friend void store_first(T* p, vreal1 a, int n) {

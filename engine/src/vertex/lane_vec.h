@@ -1,0 +1,92 @@
+// Small vectors of SIMD lanes (structure of arrays: x holds the x of
+// V::width vertices) and the few operations the vertex stage needs.
+// Everything is in the instruction-set namespace of the lane library, so
+// copies compiled for different ISAs never meet at link time.
+#pragma once
+
+#include <tessera/simd/simd.h>
+
+#include <glm/glm.hpp>
+
+#include <cfloat>
+
+namespace tessera::detail {
+inline namespace TESSERA_SIMD_ISA_NS {
+
+template <class V>
+struct Vec3 {
+    V x, y, z;
+};
+template <class V>
+struct Vec4 {
+    V x, y, z, w;
+};
+
+// Broadcasts. Member access only: no glm function is called (their inline
+// copies are not in our ISA namespace).
+template <class V>
+inline Vec3<V> splat(const glm::vec3& v) {
+    return {V(v.x), V(v.y), V(v.z)};
+}
+template <class V>
+inline Vec4<V> splat(const glm::vec4& v) {
+    return {V(v.x), V(v.y), V(v.z), V(v.w)};
+}
+
+template <class V>
+inline Vec3<V> operator+(const Vec3<V>& a, const Vec3<V>& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class V>
+inline Vec3<V> operator-(const Vec3<V>& a, const Vec3<V>& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class V>
+inline Vec3<V> operator-(const Vec3<V>& a) {
+    return {-a.x, -a.y, -a.z};
+}
+template <class V>
+inline Vec3<V> operator*(const Vec3<V>& a, V s) {
+    return {a.x * s, a.y * s, a.z * s};
+}
+template <class V>
+inline V dot(const Vec3<V>& a, const Vec3<V>& b) {
+    return fma(a.x, b.x, fma(a.y, b.y, a.z * b.z));
+}
+template <class V>
+inline V dot(const Vec4<V>& a, const Vec4<V>& b) {
+    return fma(a.x, b.x, fma(a.y, b.y, fma(a.z, b.z, a.w * b.w)));
+}
+
+// v / |v|, or the zero vector when |v|^2 < FLT_MIN (zero and tiny vectors,
+// whose direction float cannot resolve) or is not finite: never NaN.
+template <class V>
+inline Vec3<V> normalize_or_zero(const Vec3<V>& v) {
+    const V len2 = dot(v, v);
+    const V s = select(cmp_ge(len2, V(FLT_MIN)) & is_finite(len2), rsqrt(len2), V(0.0f));
+    return v * s;
+}
+
+// Column-major 4x4 (glm layout: m[4 * column + row]) times (x, y, z, w).
+template <class V>
+inline Vec4<V> transform4(const float* m, const Vec4<V>& p) {
+    auto row = [&](int r) {
+        return fma(V(m[r]), p.x, fma(V(m[4 + r]), p.y, fma(V(m[8 + r]), p.z, V(m[12 + r]) * p.w)));
+    };
+    return {row(0), row(1), row(2), row(3)};
+}
+// Column-major 3x3 times (x, y, z).
+template <class V>
+inline Vec3<V> transform3(const float* m, const Vec3<V>& n) {
+    auto row = [&](int r) { return fma(V(m[r]), n.x, fma(V(m[3 + r]), n.y, V(m[6 + r]) * n.z)); };
+    return {row(0), row(1), row(2)};
+}
+
+inline const float* floats(const glm::mat4& m) { return reinterpret_cast<const float*>(&m); }
+inline const float* floats(const glm::mat3& m) { return reinterpret_cast<const float*>(&m); }
+inline const float* floats(const glm::vec4& v) { return &v.x; }
+static_assert(sizeof(glm::mat4) == 16 * sizeof(float) && sizeof(glm::mat3) == 9 * sizeof(float));
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float));
+
+}  // namespace TESSERA_SIMD_ISA_NS
+}  // namespace tessera::detail
