@@ -1,1 +1,2 @@
-# Tests of the raster area.
+# Tests of the raster area: setup (clipping, culling), binner, tile rasterizer.
+tessera_test(raster_coverage_test SOURCES coverage_test.cpp LIBS tessera_engine_internal)

@@ -83,21 +83,31 @@ std::uint64_t coverage_32(const TriangleRecord& t, unsigned edges, const std::in
     return ~outside;
 }
 
-// Shades the pixels `bits` (bit c = pixel x + c) of row y of a block.
+// Plane values at a block's first pixel (triangle_record.h).
+struct BlockValues {
+    float z, q, color[4];
+};
+
+// (v + fdy * r) + fdx * c: the in-block step, the same at every level.
+inline L::F plane_at(float v, const AttributePlane& p, L::F fr, L::F fc) {
+    return L::add(L::add(L::fsplat(v), L::mul(L::fsplat(p.fdy), fr)), L::mul(L::fsplat(p.fdx), fc));
+}
+
+// Shades the pixels `bits` (bit c = column c) of row r of a block.
 template <bool Smooth, BlendMode Blend, bool DepthTest>
-std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, std::uint32_t* color, float* depth, int x,
-                        int y, unsigned bits) {
+std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const BlockValues& bv, std::uint32_t* color,
+                        float* depth, int r, unsigned bits) {
     std::uint64_t written = 0;
-    const L::F fy = L::fsplat(float(y - t.ref_y));
+    const L::F fr = L::fsplat(float(r));
     for (int g = 0; g < kB / L::N; ++g) {
         const unsigned lane_bits = (bits >> (g * L::N)) & ((1u << L::N) - 1u);
         if (!lane_bits) continue;
         const int o = g * L::N;
-        const L::F fx = L::add(L::fsplat(float(x + o - t.ref_x)), L::iota());
+        const L::F fc = L::add(L::fsplat(float(o)), L::iota());
         L::I live = L::from_bits(lane_bits);
         if constexpr (DepthTest) {
             // pipeline.md 6: z_w linear in window space; clamped to the depth range.
-            L::F z = L::add(L::add(L::fsplat(t.z.v0), L::mul(L::fsplat(t.z.ddy), fy)), L::mul(L::fsplat(t.z.ddx), fx));
+            L::F z = plane_at(bv.z, t.z, fr, fc);
             z = L::clamp01(z);
             const L::F d = L::fload(depth + o);
             live = L::iand(live, L::compare(ps.depth_func, z, d));
@@ -107,15 +117,10 @@ std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, std::uint
         L::F c[4];
         if constexpr (Smooth) {
             // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
-            const L::F q = L::add(L::add(L::fsplat(t.q.v0), L::mul(L::fsplat(t.q.ddy), fy)), L::mul(L::fsplat(t.q.ddx), fx));
-            const L::F inv_q = L::div(L::fsplat(1.0f), q);
-            for (int k = 0; k < 4; ++k) {
-                const AttributePlane& p = t.color[k];
-                const L::F cq = L::add(L::add(L::fsplat(p.v0), L::mul(L::fsplat(p.ddy), fy)), L::mul(L::fsplat(p.ddx), fx));
-                c[k] = L::clamp01(L::mul(cq, inv_q));
-            }
+            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bv.q, t.q, fr, fc));
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::mul(plane_at(bv.color[k], t.color[k], fr, fc), inv_q));
         } else {
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(t.color[k].v0));
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bv.color[k]));
         }
         const L::I dst = L::iload(color + o);
         const L::I byte_mask = L::isplat(255);
@@ -153,6 +158,12 @@ std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, std::uint
 template <bool Smooth, BlendMode Blend, bool DepthTest>
 std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt, int bx, int by,
                           std::uint64_t mask) {
+    const double dx = double(bx) - t.origin_x, dy = double(by) - t.origin_y;
+    const auto at = [dx, dy](const AttributePlane& p) { return float(p.v0 + p.ddx * dx + p.ddy * dy); };
+    BlockValues bv;
+    bv.z = DepthTest ? at(t.z) : 0.0f;
+    bv.q = Smooth ? at(t.q) : 1.0f;
+    for (int k = 0; k < 4; ++k) bv.color[k] = Smooth ? at(t.color[k]) : float(t.color[k].v0);
     std::uint64_t written = 0;
     const bool full_width = bx + kB <= tt.x1;
     for (int r = 0; r < kB && mask; ++r, mask >>= 8) {
@@ -162,7 +173,7 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
         float* depth = DepthTest ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<Smooth, Blend, DepthTest>(t, ps, color, depth, bx, y, bits);
+            written += shade_row<Smooth, Blend, DepthTest>(t, ps, bv, color, depth, r, bits);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -174,7 +185,7 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
             color_copy[i] = color[i];
             if (DepthTest) depth_copy[i] = depth[i];
         }
-        written += shade_row<Smooth, Blend, DepthTest>(t, ps, color_copy, depth_copy, bx, y, bits);
+        written += shade_row<Smooth, Blend, DepthTest>(t, ps, bv, color_copy, depth_copy, r, bits);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
             if (DepthTest) depth[i] = depth_copy[i];

@@ -14,12 +14,18 @@ struct EdgeFunction {
     std::int32_t a, b;
 };
 
-// A float attribute plane in pixel units relative to the triangle's reference
-// pixel (ref_x, ref_y): value(i, j) = (v0 + ddy * (j - ref_y)) + ddx * (i - ref_x),
-// evaluated in exactly that order by every kernel (SIMD levels agree bitwise,
-// and the result depends only on the pixel, not on tiles or blocks).
+// An attribute plane in pixel units (pixel (i, j) has its center at (i, j)):
+// value(i, j) = v0 + ddx * (i - origin_x) + ddy * (j - origin_y).
+// Kernels evaluate it in double at each 8x8 block's first pixel (bx, by),
+// round that to float, and step inside the block in float:
+//   value(bx + c, by + r) = (float(value(bx, by)) + fdy * r) + fdx * c,
+// in exactly that order at every SIMD level. The origin is a vertex, so the
+// result depends only on the triangle and the pixel: not on the tile size,
+// and not on where the viewport is (rendering in quarters gives the same
+// bytes, pipeline.md 5).
 struct AttributePlane {
-    float v0, ddx, ddy;
+    double v0, ddx, ddy;
+    float fdx, fdy;
 };
 
 enum TriangleFlags : std::uint32_t {
@@ -29,11 +35,11 @@ enum TriangleFlags : std::uint32_t {
 struct TriangleRecord {
     EdgeFunction edge[3];           // counterclockwise (interior on the left)
     std::int32_t x0, y0, x1, y1;    // pixels whose centers may be covered: [x0, x1) x [y0, y1), in the viewport
-    std::int32_t ref_x, ref_y;      // reference pixel of the planes (= x0, y0)
+    double origin_x, origin_y;      // the planes' origin: vertex 0, in pixels
     std::uint32_t flags;
     AttributePlane z;               // window depth z_w (linear in window space)
     AttributePlane q;               // w_min / w (perspective: color = (color*q) / q)
-    AttributePlane color[4];        // color * q per channel; flat: v0 = color, ddx = ddy = 0
+    AttributePlane color[4];        // color * q per channel; flat: v0 = color, gradients 0
 };
 
 }  // namespace tessera::detail

@@ -31,19 +31,19 @@ std::int32_t snap(float window_coord) {
     return static_cast<std::int32_t>(std::clamp(s, -kLimit, kLimit));
 }
 
-// Plane through three (x, y, value) points, in pixel units, evaluated
-// relative to the reference pixel. Double precision: setup is per triangle,
-// and the guard band reaches 2^21 pixels.
-AttributePlane make_plane(const double px[3], const double py[3], const double val[3], double inv_area2, double rx,
-                          double ry) {
+// Plane through three (x, y, value) points, in pixel units, with its origin
+// at point 0. Double precision: setup is per triangle, and the guard band
+// reaches 2^21 pixels.
+AttributePlane make_plane(const double px[3], const double py[3], const double val[3], double inv_area2) {
     const double dx1 = px[1] - px[0], dy1 = py[1] - py[0];
     const double dx2 = px[2] - px[0], dy2 = py[2] - py[0];
     const double da1 = val[1] - val[0], da2 = val[2] - val[0];
     const double ddx = (da1 * dy2 - da2 * dy1) * inv_area2;
     const double ddy = (da2 * dx1 - da1 * dx2) * inv_area2;
-    const double v0 = val[0] + ddx * (rx - px[0]) + ddy * (ry - py[0]);
-    return AttributePlane{float(v0), float(ddx), float(ddy)};
+    return AttributePlane{val[0], ddx, ddy, float(ddx), float(ddy)};
 }
+
+AttributePlane constant_plane(float v) { return AttributePlane{v, 0.0, 0.0, 0.0f, 0.0f}; }
 
 }  // namespace
 
@@ -94,22 +94,21 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
     }
     if (small) out.flags |= kTriangleSmallEdges;
 
-    out.ref_x = out.x0;
-    out.ref_y = out.y0;
-    const double rx = out.ref_x, ry = out.ref_y;
     double px[3], py[3];
     for (int i = 0; i < 3; ++i) {
         px[i] = double(v[i].x) / kSubpixelOne;
         py[i] = double(v[i].y) / kSubpixelOne;
     }
+    out.origin_x = px[0];
+    out.origin_y = py[0];
     const double inv_area2 = double(kSubpixelOne) * double(kSubpixelOne) / double(area2);
 
     const double z[3] = {v[0].z, v[1].z, v[2].z};
-    out.z = make_plane(px, py, z, inv_area2, rx, ry);
+    out.z = make_plane(px, py, z, inv_area2);
 
     if (!smooth) {
-        out.q = AttributePlane{1.0f, 0.0f, 0.0f};
-        for (int k = 0; k < 4; ++k) out.color[k] = AttributePlane{flat_color[k], 0.0f, 0.0f};
+        out.q = constant_plane(1.0f);
+        for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
         return true;
     }
     // Perspective-correct colors: interpolate c/w and 1/w linearly in window
@@ -118,10 +117,10 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
     const double w_min = std::min({double(v[0].w), double(v[1].w), double(v[2].w)});
     double q[3];
     for (int i = 0; i < 3; ++i) q[i] = w_min / double(v[i].w);
-    out.q = make_plane(px, py, q, inv_area2, rx, ry);
+    out.q = make_plane(px, py, q, inv_area2);
     for (int k = 0; k < 4; ++k) {
         const double cq[3] = {colors[0][k] * q[0], colors[1][k] * q[1], colors[2][k] * q[2]};
-        out.color[k] = make_plane(px, py, cq, inv_area2, rx, ry);
+        out.color[k] = make_plane(px, py, cq, inv_area2);
     }
     return true;
 }
