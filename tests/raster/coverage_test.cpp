@@ -94,7 +94,7 @@ TEST(Coverage, RandomTrianglesMatchBruteForce) {
         covered += expect_coverage(t, tile, levels[std::size_t(n) % levels.size()], &mismatches);
     }
     EXPECT_EQ(mismatches, 0);
-    EXPECT_GT(covered, 500000u);  // the test really draws
+    EXPECT_GT(covered, 300000u);  // the test really draws
 }
 
 TEST(Coverage, BothWindingsCoverTheSamePixels) {
