@@ -12,6 +12,7 @@
 
 #include <tessera/device.h>
 #include <tessera/error.h>
+#include <tessera/export.h>
 #include <tessera/mesh.h>
 #include <tessera/state.h>
 
@@ -26,7 +27,7 @@
 
 namespace tessera::scene {
 
-class SceneError : public tessera::Error {
+class TESSERA_API SceneError : public tessera::Error {
 public:
     explicit SceneError(const std::string& what) : tessera::Error(what) {}
 };
@@ -38,7 +39,7 @@ enum class PrimitiveKind : std::uint8_t {
 
 // Geometry owned by the scene. Arrays that a mesh does not have are empty.
 // `indices` may be empty (vertices taken in order).
-struct MeshData {
+struct TESSERA_API MeshData {
     PrimitiveKind primitive = PrimitiveKind::Triangles;
     std::vector<glm::vec4> positions;
     std::vector<glm::vec3> normals;
@@ -91,7 +92,7 @@ struct Object {
     std::optional<glm::ivec4> scissor;  // x, y, width, height
 };
 
-struct Scene {
+struct TESSERA_API Scene {
     int width = 0, height = 0;
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // clamped to [0,1]
     float clear_depth = 1.0f;
@@ -107,8 +108,8 @@ struct Scene {
 };
 
 // Reads and validates a scene file; relative paths resolve against its folder.
-Scene load_scene(const std::filesystem::path& file);
+TESSERA_API Scene load_scene(const std::filesystem::path& file);
 // Same, from JSON text; relative paths resolve against base_dir.
-Scene parse_scene(std::string_view json, const std::filesystem::path& base_dir);
+TESSERA_API Scene parse_scene(std::string_view json, const std::filesystem::path& base_dir);
 
 }  // namespace tessera::scene

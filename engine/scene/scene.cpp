@@ -1,0 +1,116 @@
+// parse_scene / load_scene: the top level of tessera-scene/1, and the Frame
+// a Scene draws.
+#include "camera.h"
+#include "json_reader.h"
+#include "lighting.h"
+#include "mesh_spec.h"
+#include "object_parser.h"
+
+#include <tessera/scene/scene.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace tessera::scene {
+
+namespace {
+
+using namespace detail;
+
+Scene parse_document(std::string_view text, const std::filesystem::path& base_dir, const std::string& source_name) {
+    const Json document = parse_json_text(text, source_name);
+    const Value root{&document, ""};
+    const ObjectReader top(root, {"format", "width", "height", "clear", "camera", "light_model", "lights", "objects"});
+
+    const Value format = top.require("format");
+    if (!format->is_string() || format->get_ref<const std::string&>() != "tessera-scene/1")
+        fail(format.path, "must be \"tessera-scene/1\"");
+
+    Scene scene;
+    scene.width = static_cast<int>(as_integer_in(top.require("width"), 1, 16384));
+    scene.height = static_cast<int>(as_integer_in(top.require("height"), 1, 16384));
+    if (auto clear = top.find("clear")) {
+        const ObjectReader c(*clear, {"color", "depth"});
+        scene.clear_color = glm::clamp(c.get_color("color", scene.clear_color), glm::vec4(0.0f), glm::vec4(1.0f));
+        if (auto depth = c.find("depth")) scene.clear_depth = static_cast<float>(as_number_in(*depth, 0, 1));
+    }
+    const Camera camera = parse_camera(top.require("camera"), scene.width, scene.height);
+    scene.projection = camera.projection;
+    scene.view = camera.view;
+    if (auto lm = top.find("light_model")) scene.light_model = parse_light_model(*lm);
+
+    SceneState state{scene.projection, scene.view, scene.light_model, {}};
+    if (auto lights = top.find("lights")) {
+        const Json::array_t& array = as_array(*lights);
+        if (array.size() > static_cast<std::size_t>(kMaxLights))
+            fail(lights->path, "at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(array.size()));
+        for (std::size_t i = 0; i < array.size(); ++i) {
+            scene.world_lights.push_back(parse_light(lights->element(i)));
+            state.eye_lights.push_back(light_to_eye_space(scene.world_lights.back(), scene.view));
+        }
+    }
+
+    const Value objects = top.require("objects");
+    const Json::array_t& array = as_array(objects);
+    MeshContext meshes{base_dir, {}};
+    scene.objects.reserve(array.size());
+    for (std::size_t i = 0; i < array.size(); ++i) scene.objects.push_back(parse_object(objects.element(i), state, meshes));
+    return scene;
+}
+
+Primitive engine_primitive(PrimitiveKind p) {
+    switch (p) {
+    case PrimitiveKind::Triangles: return Primitive::Triangles;
+    case PrimitiveKind::TriangleStrip: return Primitive::TriangleStrip;
+    case PrimitiveKind::TriangleFan: return Primitive::TriangleFan;
+    default: throw SceneError("MeshData::view: points and lines cannot be drawn by the engine yet");
+    }
+}
+
+bool is_triangle_primitive(PrimitiveKind p) {
+    return p == PrimitiveKind::Triangles || p == PrimitiveKind::TriangleStrip || p == PrimitiveKind::TriangleFan;
+}
+
+}  // namespace
+
+tessera::Mesh MeshData::view() const {
+    tessera::Mesh m;
+    m.primitive = engine_primitive(primitive);
+    m.positions = positions.data();
+    m.normals = normals.empty() ? nullptr : normals.data();
+    m.colors = colors.empty() ? nullptr : colors.data();
+    m.vertex_count = positions.size();
+    m.indices = indices.empty() ? nullptr : indices.data();
+    m.index_count = indices.size();
+    return m;
+}
+
+tessera::Frame Scene::make_frame() const {
+    tessera::Frame frame;
+    frame.clear_color = clear_color;
+    frame.clear_depth = clear_depth;
+    frame.clear = true;
+    frame.draws.reserve(objects.size());
+    for (const Object& o : objects) {
+        // Points and lines are parsed into the Scene but the engine cannot
+        // draw them yet (issue 6): they are left out of the frame for now.
+        if (!is_triangle_primitive(o.mesh.primitive)) continue;
+        frame.draws.push_back(tessera::Draw{o.mesh.view(), o.state});
+    }
+    return frame;
+}
+
+Scene parse_scene(std::string_view json, const std::filesystem::path& base_dir) {
+    return parse_document(json, base_dir, "<scene text>");
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw SceneError("cannot open scene file '" + file.string() + "'");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SceneError("cannot read scene file '" + file.string() + "'");
+    return parse_document(text.str(), file.parent_path(), file.string());
+}
+
+}  // namespace tessera::scene
