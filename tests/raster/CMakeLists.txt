@@ -1,2 +1,3 @@
 # Tests of the raster area: setup (clipping, culling), binner, tile rasterizer.
 tessera_test(raster_coverage_test SOURCES coverage_test.cpp LIBS tessera_engine_internal)
+tessera_test(raster_watertight_test SOURCES watertight_test.cpp LIBS tessera_engine_internal)
