@@ -1,3 +1,4 @@
 # Tests of the raster area: setup (clipping, culling), binner, tile rasterizer.
 tessera_test(raster_coverage_test SOURCES coverage_test.cpp LIBS tessera_engine_internal)
 tessera_test(raster_watertight_test SOURCES watertight_test.cpp LIBS tessera_engine_internal)
+tessera_test(raster_guard_band_test SOURCES guard_band_test.cpp LIBS tessera_engine_internal)
