@@ -9,11 +9,11 @@
 // Memory of a frame of N set-up triangles (records; a clipped triangle may
 // give several) touching E (tile, triangle) pairs in total, over R
 // (chunk, tile) pairs and T tiles, all kept and reused by later frames:
-//   N * sizeof(TriangleRecord)  (152 bytes: 3 edges of 16, box and reference
-//                                24, flags 4, 6 float planes of 12, padding)
+//   N * sizeof(TriangleRecord)  (280 bytes: 3 edges of 16, pixel box 16,
+//                                plane origin 16, flags 8, 6 planes of 32)
 // + E * 8 bytes                (one uint64 bin entry: tile << 32 | record)
 // + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
-// A typical small triangle touches one tile: about 160 bytes per triangle.
+// A typical small triangle touches one tile: about 290 bytes per triangle.
 // setup_chunk allocates nothing once the chunks' vectors have grown to the
 // frame's size (they are cleared, never shrunk).
 #pragma once

@@ -41,5 +41,6 @@ struct TriangleRecord {
     AttributePlane q;               // w_min / w (perspective: color = (color*q) / q)
     AttributePlane color[4];        // color * q per channel; flat: v0 = color, gradients 0
 };
+static_assert(sizeof(TriangleRecord) == 280, "frame_bins.h documents the memory per triangle");
 
 }  // namespace tessera::detail
