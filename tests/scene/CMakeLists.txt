@@ -6,4 +6,9 @@ tessera_test(tessera_scene_test
     scene_document_test.cpp
     scene_camera_test.cpp
     scene_lighting_test.cpp
+    scene_object_test.cpp
+    scene_procedural_test.cpp
+    scene_inline_test.cpp
+    scene_ply_test.cpp
+    scene_obj_test.cpp
   LIBS tessera_scene ZLIB::ZLIB)
