@@ -11,4 +11,6 @@ tessera_test(tessera_scene_test
     scene_inline_test.cpp
     scene_ply_test.cpp
     scene_obj_test.cpp
+    scene_normals_test.cpp
+    scene_models_test.cpp
   LIBS tessera_scene ZLIB::ZLIB)
