@@ -157,9 +157,8 @@ TEST(SceneDocument, WrongTypesNameTheValue) {
 }
 
 // Every scene of the repository loads (those using the shared models only
-// when the models are there).
-TEST(SceneDocument, ExampleScenesLoad) {
-    const fs::path dir = TESSERA_SCENES_DIR;
+// when the models are there): the examples and the conformance scenes.
+void expect_scenes_in_folder_load(const fs::path& dir) {
     if (!fs::exists(dir)) GTEST_SKIP() << "no scenes folder " << dir;
     int loaded = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -176,6 +175,12 @@ TEST(SceneDocument, ExampleScenesLoad) {
         }
     }
     EXPECT_GT(loaded, 0);
+}
+
+TEST(SceneDocument, ExampleScenesLoad) { expect_scenes_in_folder_load(TESSERA_SCENES_DIR); }
+
+TEST(SceneDocument, ConformanceScenesLoad) {
+    expect_scenes_in_folder_load(fs::path(TESSERA_TEST_DATA_DIR) / "conformance");
 }
 
 }  // namespace
