@@ -39,6 +39,10 @@ enum class PrimitiveKind : std::uint8_t {
 
 // Geometry owned by the scene. Arrays that a mesh does not have are empty.
 // `indices` may be empty (vertices taken in order).
+// The loader gives every triangle mesh as an indexed triangle list: strips,
+// fans (inline, PLY tristrips) and polygons are converted when read, with the
+// provoking vertex kept last (odd strip triangle i is (i+1, i, i+2)). Points
+// and lines keep their primitive and their indices as given.
 struct TESSERA_API MeshData {
     PrimitiveKind primitive = PrimitiveKind::Triangles;
     std::vector<glm::vec4> positions;
