@@ -3,7 +3,7 @@
 #include <zlib.h>
 
 #include <cerrno>
-#include <climits>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <memory>

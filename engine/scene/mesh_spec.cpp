@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <limits>
 
 namespace tessera::scene::detail {
 
