@@ -7,7 +7,9 @@
 //
 // On failure (or with TESSERA_CONFORMANCE_WRITE_IMAGES=1) the test writes
 // <scene>.tessera.png, <scene>.llvmpipe.png and <scene>.diff.png (see
-// write_diff_image) into TESSERA_CONFORMANCE_OUT_DIR.
+// write_diff_image) into TESSERA_CONFORMANCE_OUT_DIR. On failure, when some
+// pixel differs by more than 8/255, or with TESSERA_CONFORMANCE_VERBOSE=1,
+// it prints the worst pixels with both colors and both depths.
 #include "image_compare.h"
 #include "osmesa_oracle.h"
 
@@ -69,6 +71,34 @@ double drawn_fraction(const std::vector<std::uint8_t>& img, const scene::Scene& 
     return double(n) / double(img.size() / 4);
 }
 
+// The pixels that differ most, with both depths: tells coverage (one side
+// shows the clear color), depth-order (the depths nearly tie) and shading
+// differences apart.
+void print_worst_pixels(const std::vector<std::uint8_t>& ours, const Framebuffer& fb,
+                        const std::vector<std::uint8_t>& ref, const std::vector<float>& ref_depth, int w, int h) {
+    struct Px {
+        int diff, x, y;
+    };
+    std::vector<Px> px;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + std::size_t(x)) * 4;
+            int diff = 0;
+            for (std::size_t c = 0; c < 3; ++c) diff = std::max(diff, std::abs(int(ours[i + c]) - int(ref[i + c])));
+            if (diff > 1) px.push_back({diff, x, h - 1 - y});
+        }
+    std::stable_sort(px.begin(), px.end(), [](const Px& a, const Px& b) { return a.diff > b.diff; });
+    if (px.size() > 12) px.resize(12);
+    for (const Px& p : px) {
+        const std::size_t i = (static_cast<std::size_t>(h - 1 - p.y) * static_cast<std::size_t>(w) + std::size_t(p.x));
+        const float our_z = fb.depth() ? fb.depth()[static_cast<std::size_t>(p.y) * std::size_t(w) + std::size_t(p.x)]
+                                       : -1.0f;
+        std::printf("  window (%d, %d) [image row %d]: tessera (%d,%d,%d) z=%.9g, llvmpipe (%d,%d,%d) z=%.9g\n", p.x,
+                    p.y, h - 1 - p.y, ours[i * 4], ours[i * 4 + 1], ours[i * 4 + 2], double(our_z), ref[i * 4],
+                    ref[i * 4 + 1], ref[i * 4 + 2], ref_depth.empty() ? -1.0 : double(ref_depth[i]));
+    }
+}
+
 class Conformance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Conformance, MatchesLlvmpipe) {
@@ -85,13 +115,19 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     FrameStats stats;
     device.submit(frame, fb, &stats).wait();
     const std::vector<std::uint8_t> ours = fb.read_rgba8_top_down();
-    const std::vector<std::uint8_t> ref = render_with_osmesa(scene);
+    OsmesaOptions options;
+    options.read_depth = true;
+    OsmesaInfo info;
+    const std::vector<std::uint8_t> ref = render_with_osmesa(scene, options, &info);
 
     const ImageDiff d = compare_rgba8(ours, ref, w, h);
     const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= kMinPsnr;
     std::printf("%s: %s; tessera drew %llu of %llu triangles\n", GetParam().c_str(), d.summary().c_str(),
                 static_cast<unsigned long long>(stats.triangles_drawn),
                 static_cast<unsigned long long>(stats.triangles_in));
+    const char* verbose = std::getenv("TESSERA_CONFORMANCE_VERBOSE");
+    if (!pass || d.over_8 > 0 || (verbose && *verbose && *verbose != '0'))
+        print_worst_pixels(ours, fb, ref, info.depth, w, h);
     RecordProperty("fraction_over_1", std::to_string(d.fraction_over_1()));
     RecordProperty("psnr_db", std::to_string(d.psnr));
 

@@ -35,11 +35,13 @@ public:
 struct OsmesaOptions {
     std::string driver = "llvmpipe";  // GALLIUM_DRIVER: "llvmpipe" or "softpipe"
     int threads = -1;                 // LP_NUM_THREADS; < 0 leaves the environment as it is
+    bool read_depth = false;          // fill OsmesaInfo::depth (for debugging)
 };
 
 struct OsmesaInfo {
     std::string renderer;  // glGetString(GL_RENDERER)
     std::string version;   // glGetString(GL_VERSION)
+    std::vector<float> depth;  // with read_depth: width*height window z, top row first
 };
 
 // Renders `scene` and returns width*height RGBA8 pixels, TOP row first
