@@ -1,6 +1,9 @@
 // lighting.h instantiated with vdouble1 (a precise reference pipeline running
 // the same template in double) against the independent reference: only the
-// float uniforms (matrices, products) separate them.
+// float uniforms (matrices, products) separate them. The modelview is rounded
+// to float once and the normal matrix derived from it (so that callers who
+// premultiply V * M get identical bits): a relative 6e-8 on the normal,
+// raised to shininess up to 128, bounds the difference by about 1e-5.
 #include "vertex/lighting.h"
 
 #include "vertex_test_support.h"
@@ -38,11 +41,11 @@ TEST(LightingInDouble, TheTemplateMatchesTheReference) {
             const double got[4] = {front.x.v, front.y.v, front.z.v, front.w.v};
             for (int q = 0; q < 4; ++q) {
                 worst = std::max(worst, std::fabs(got[q] - ref.front[q]));
-                ASSERT_NEAR(got[q], ref.front[q], 2e-6) << "seed " << seed << " vertex " << i << " channel " << q;
+                ASSERT_NEAR(got[q], ref.front[q], 1e-5) << "seed " << seed << " vertex " << i << " channel " << q;
             }
             if (s.light_model.two_sided) {
                 const double got_back[4] = {back.x.v, back.y.v, back.z.v, back.w.v};
-                for (int q = 0; q < 4; ++q) ASSERT_NEAR(got_back[q], ref.back[q], 2e-6) << "seed " << seed;
+                for (int q = 0; q < 4; ++q) ASSERT_NEAR(got_back[q], ref.back[q], 1e-5) << "seed " << seed;
             }
         }
     }

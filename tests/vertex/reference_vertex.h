@@ -75,7 +75,8 @@ inline ReferenceVertex reference_vertex(const DrawState& s, const glm::vec4& pos
                 const double denom = L.attenuation.x + L.attenuation.y * dist + L.attenuation.z * dist * dist;
                 att = 1.0 / std::max(denom, double(FLT_MIN));
             }
-            if (L.spot_cutoff != 180.0f) {
+            // The spot cone applies to positional lights only (as in Mesa).
+            if (L.spot_cutoff != 180.0f && L.position.w != 0.0f) {
                 const double cos_angle = glm::dot(-l, ref_normalize(glm::dvec3(L.spot_direction)));
                 const double cos_cutoff = std::cos(double(L.spot_cutoff) * M_PI / 180.0);
                 spot = cos_angle >= cos_cutoff ? ref_pow(std::max(cos_angle, 0.0), L.spot_exponent) : 0.0;

@@ -191,12 +191,18 @@ TEST_P(VertexEdges, SpotCutoffsAndExponent) {
             expect_color(shade_one(k, s, p, &n, nullptr).front, reference_vertex(s, p, &n, nullptr).front, "spot");
         }
     }
-    // pipeline.md applies spot_i to directional lights too (l = their direction).
+    // A directional light ignores the spot cone (pipeline.md is silent; OpenGL
+    // implementations, Mesa's llvmpipe included, apply it to positional lights
+    // only): a narrow cone pointing away changes nothing.
     s.lights[0].position = {0, 0, 1, 0};
-    s.lights[0].spot_direction = {0, 0.2f, -1};
+    s.lights[0].spot_direction = {0, 1, 0};
+    s.lights[0].spot_cutoff = 5.0f;
     s.lights[0].spot_exponent = 4.0f;
-    expect_color(shade_one(k, s, {0, 0, 0, 1}, &n, nullptr).front, reference_vertex(s, {0, 0, 0, 1}, &n, nullptr).front,
-                 "directional spot");
+    const glm::vec4 with_cone = shade_one(k, s, {0, 0, 0, 1}, &n, nullptr).front;
+    s.lights[0].spot_cutoff = 180.0f;
+    const glm::vec4 without_cone = shade_one(k, s, {0, 0, 0, 1}, &n, nullptr).front;
+    EXPECT_GT(with_cone.r, 0.5f);
+    EXPECT_EQ(with_cone, without_cone) << "directional light with a spot cone";
 }
 
 TEST_P(VertexEdges, LocalViewerMovesTheHighlight) {

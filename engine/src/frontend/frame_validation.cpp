@@ -51,9 +51,11 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
                 fail(i, "state.lights[" + std::to_string(l) + "].spot_cutoff must be 180 or in [0, 90]");
             if (!(light.spot_exponent >= 0.0f && light.spot_exponent <= 128.0f))
                 fail(i, "state.lights[" + std::to_string(l) + "].spot_exponent must be in [0, 128]");
+            // (0,0,0) is accepted: the denominator is clamped to FLT_MIN
+            // (pipeline.md 2). The scene format rejects it; GL does not.
             const glm::vec3 a = light.attenuation;
-            if (!(a.x >= 0.0f && a.y >= 0.0f && a.z >= 0.0f) || (a.x == 0.0f && a.y == 0.0f && a.z == 0.0f))
-                fail(i, "state.lights[" + std::to_string(l) + "].attenuation must be >= 0 and not all 0");
+            if (!(a.x >= 0.0f && a.y >= 0.0f && a.z >= 0.0f) || !std::isfinite(a.x + a.y + a.z))
+                fail(i, "state.lights[" + std::to_string(l) + "].attenuation must be finite and >= 0");
         }
         for (const Material* mat : {&s.front_material, &s.back_material})
             if (!(mat->shininess >= 0.0f) || !std::isfinite(mat->shininess))

@@ -63,7 +63,8 @@ void Context::matrix_mode(GLenum mode) {
 }
 
 void Context::load_matrix(const glm::mat4& m) { top() = m; }
-void Context::mult_matrix(const glm::mat4& m) { top() = top() * m; }
+// In double, rounded once: the same modelview bits as DrawState's V * M.
+void Context::mult_matrix(const glm::mat4& m) { top() = glm::mat4(glm::dmat4(top()) * glm::dmat4(m)); }
 
 void Context::push_matrix() {
     auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
@@ -89,8 +90,11 @@ void Context::light(GLenum which, GLenum pname, const GLfloat* p, int count) {
         case GL_DIFFUSE: l.diffuse = vec4_of(p); break;
         case GL_SPECULAR: l.specular = vec4_of(p); break;
         // Positions and directions go to eye space by the modelview current now.
-        case GL_POSITION: l.position = modelview_.back() * vec4_of(p); break;
-        case GL_SPOT_DIRECTION: l.spot_direction = glm::mat3(modelview_.back()) * glm::vec3(p[0], p[1], p[2]); break;
+        // In double, rounded once (as the scene loader does).
+        case GL_POSITION: l.position = glm::vec4(glm::dmat4(modelview_.back()) * glm::dvec4(vec4_of(p))); break;
+        case GL_SPOT_DIRECTION:
+            l.spot_direction = glm::vec3(glm::dmat3(glm::dmat4(modelview_.back())) * glm::dvec3(p[0], p[1], p[2]));
+            break;
         case GL_SPOT_EXPONENT:
             if (!(p[0] >= 0.0f && p[0] <= 128.0f)) return set_error(GL_INVALID_VALUE);
             l.spot_exponent = p[0];
@@ -102,12 +106,10 @@ void Context::light(GLenum which, GLenum pname, const GLfloat* p, int count) {
         case GL_CONSTANT_ATTENUATION:
         case GL_LINEAR_ATTENUATION:
         case GL_QUADRATIC_ATTENUATION: {
-            if (!(p[0] >= 0.0f)) return set_error(GL_INVALID_VALUE);
-            glm::vec3 a = l.attenuation;
-            a[pname - GL_CONSTANT_ATTENUATION] = p[0];
-            // tessera rejects (0,0,0), whose attenuation is infinite (scene-format.md).
-            if (a == glm::vec3(0.0f)) return set_error(GL_INVALID_VALUE);
-            l.attenuation = a;
+            // (0,0,0) is allowed, as in GL (a program sets the three one by
+            // one); the engine clamps the denominator to FLT_MIN (pipeline.md 2).
+            if (!(p[0] >= 0.0f) || !std::isfinite(p[0])) return set_error(GL_INVALID_VALUE);
+            l.attenuation[pname - GL_CONSTANT_ATTENUATION] = p[0];
             break;
         }
         default: return set_error(GL_INVALID_ENUM);

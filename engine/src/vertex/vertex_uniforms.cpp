@@ -60,8 +60,11 @@ float cos_degrees(float degrees) {
 
 VertexUniforms make_vertex_uniforms(const DrawState& s) {
     VertexUniforms u{};
-    const glm::dmat4 vm = glm::dmat4(s.view) * glm::dmat4(s.model);
-    u.modelview = glm::mat4(vm);
+    // V * M in double, rounded to float once; everything else derives from
+    // that float modelview, so a caller that passes V * M premultiplied the
+    // same way (the GL ES facade, with view = identity) gets identical bits.
+    u.modelview = glm::mat4(glm::dmat4(s.view) * glm::dmat4(s.model));
+    const glm::dmat4 vm(u.modelview);
     u.mvp = glm::mat4(glm::dmat4(s.projection) * vm);
 
     const glm::dmat3 vm3(vm);
@@ -102,7 +105,10 @@ VertexUniforms make_vertex_uniforms(const DrawState& s) {
         l.direction = normalize_or_zero(glm::dvec3(in.position));
         l.half_vector = normalize_or_zero(glm::dvec3(l.direction) + glm::dvec3(0.0, 0.0, 1.0));
         l.spot_direction = normalize_or_zero(glm::dvec3(in.spot_direction));
-        l.spot = in.spot_cutoff != 180.0f;
+        // A directional light is never a spot light: OpenGL implementations
+        // (Mesa's fixed-function program among them) apply the cone only to
+        // positional lights; pipeline.md is silent, tests pin this choice.
+        l.spot = in.spot_cutoff != 180.0f && !l.directional;
         l.spot_cos_cutoff = l.spot ? cos_degrees(in.spot_cutoff) : -1.0f;
         l.spot_exponent = in.spot_exponent;
         l.attenuation = in.attenuation;
