@@ -15,7 +15,10 @@ function(tessera_isa_objects prefix)
   foreach(isa IN LISTS TESSERA_ISAS)
     set(lib ${prefix}_${isa})
     add_library(${lib} OBJECT ${ARGN})
-    target_compile_options(${lib} PRIVATE ${TESSERA_ISA_FLAGS_${isa}})
+    # No implicit FMA contraction: a kernel's results must not depend on
+    # what the compiler fused (SIMD levels agree bit for bit where the
+    # arithmetic is the same; explicit fma() calls stay fused).
+    target_compile_options(${lib} PRIVATE ${TESSERA_ISA_FLAGS_${isa}} -ffp-contract=off)
     target_compile_definitions(${lib} PRIVATE TESSERA_ISA_NS=isa_${isa} TESSERA_ISA_LEVEL=${TESSERA_ISA_LEVEL_${isa}})
     tessera_warnings(${lib})
   endforeach()

@@ -2,6 +2,8 @@
 // memory, written out as a binary PPM. Usage: tessera-example-minimal OUT.ppm
 #include <tessera/tessera.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>

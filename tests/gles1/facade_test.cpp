@@ -152,8 +152,8 @@ std::vector<fs::path> scenes() {
     return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, FacadeVsNative, ::testing::ValuesIn(scenes()), [](const auto& info) {
-    std::string n = info.param.parent_path().filename().string() + "_" + info.param.stem().string();
+INSTANTIATE_TEST_SUITE_P(Scenes, FacadeVsNative, ::testing::ValuesIn(scenes()), [](const auto& param_info) {
+    std::string n = param_info.param.parent_path().filename().string() + "_" + param_info.param.stem().string();
     for (char& c : n)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return n;

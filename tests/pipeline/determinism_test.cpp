@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,20 +25,23 @@ std::vector<std::uint8_t> render(const tessera::scene::Scene& scene, tessera::De
 
 class Determinism : public ::testing::TestWithParam<std::string> {
 protected:
-    tessera::scene::Scene load() {
+    // The scene, or nothing when it needs the shared models and they are
+    // absent (the caller then skips).
+    std::optional<tessera::scene::Scene> load() {
         const fs::path path = fs::path(TESSERA_SCENES_DIR) / GetParam();
         try {
             return tessera::scene::load_scene(path);
-        } catch (const tessera::Error& e) {
-            if (!fs::exists(TESSERA_MODELS_DIR)) GTEST_SKIP() << "shared models missing: " << e.what();
+        } catch (const tessera::Error&) {
+            if (!fs::exists(TESSERA_MODELS_DIR)) return std::nullopt;
             throw;
         }
     }
 };
 
 TEST_P(Determinism, SameBytesForEveryThreadCountAndTileSize) {
-    const tessera::scene::Scene scene = load();
-    if (IsSkipped()) return;
+    const std::optional<tessera::scene::Scene> loaded = load();
+    if (!loaded) GTEST_SKIP() << "shared models missing: " << TESSERA_MODELS_DIR;
+    const tessera::scene::Scene& scene = *loaded;
     const std::vector<std::uint8_t> reference = render(scene, {1, 64});
     for (int threads : {1, 2, 3})
         for (int tile : {16, 32, 64, 128}) {
@@ -47,8 +51,9 @@ TEST_P(Determinism, SameBytesForEveryThreadCountAndTileSize) {
 }
 
 TEST_P(Determinism, SimdLevelsWithinOneStep) {
-    const tessera::scene::Scene scene = load();
-    if (IsSkipped()) return;
+    const std::optional<tessera::scene::Scene> loaded = load();
+    if (!loaded) GTEST_SKIP() << "shared models missing: " << TESSERA_MODELS_DIR;
+    const tessera::scene::Scene& scene = *loaded;
     const tessera::SimdLevel best = tessera::detect_simd_level();
     tessera::DeviceOptions o;
     o.simd = tessera::SimdLevel::Scalar;
@@ -72,8 +77,8 @@ TEST_P(Determinism, SimdLevelsWithinOneStep) {
 INSTANTIATE_TEST_SUITE_P(ExampleScenes, Determinism,
                          ::testing::Values("default.json", "spotlights.json", "two_sided.json",
                                            "clip_plane.json", "bunny.json"),
-                         [](const auto& info) {
-                             std::string n = info.param;
+                         [](const auto& param_info) {
+                             std::string n = param_info.param;
                              return n.substr(0, n.find('.'));
                          });
 

@@ -32,6 +32,7 @@ typedef void GLvoid;
 typedef int GLint;
 typedef int GLsizei;
 typedef unsigned char GLubyte;
+typedef unsigned short GLushort;
 typedef unsigned int GLuint;
 typedef float GLfloat;
 typedef float GLclampf;
