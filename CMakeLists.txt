@@ -41,6 +41,7 @@ endif()
 add_subdirectory(simd)
 add_subdirectory(engine)
 add_subdirectory(engine/scene)
+add_subdirectory(engine/gles1)
 include(TesseraInstall)
 
 if(TESSERA_BUILD_APPS)

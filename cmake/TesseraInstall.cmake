@@ -3,16 +3,19 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(tessera_install_targets tessera_engine tessera_scene)
+set(tessera_install_targets tessera_engine tessera_scene tessera_gles1)
 if(TESSERA_BUILD_SHARED)
   set_target_properties(tessera_engine_shared PROPERTIES EXPORT_NAME engine)
   set_target_properties(tessera_scene_shared PROPERTIES EXPORT_NAME scene)
+  set_target_properties(tessera_gles1_shared PROPERTIES EXPORT_NAME gles1)
+  set_target_properties(tessera_gles1 PROPERTIES EXPORT_NAME gles1_static)
   set_target_properties(tessera_engine PROPERTIES EXPORT_NAME engine_static)
   set_target_properties(tessera_scene PROPERTIES EXPORT_NAME scene_static)
-  list(APPEND tessera_install_targets tessera_engine_shared tessera_scene_shared)
+  list(APPEND tessera_install_targets tessera_engine_shared tessera_scene_shared tessera_gles1_shared)
 else()
   set_target_properties(tessera_engine PROPERTIES EXPORT_NAME engine)
   set_target_properties(tessera_scene PROPERTIES EXPORT_NAME scene)
+  set_target_properties(tessera_gles1 PROPERTIES EXPORT_NAME gles1)
 endif()
 
 install(TARGETS ${tessera_install_targets} EXPORT tesseraTargets
@@ -31,5 +34,6 @@ install(FILES ${PROJECT_BINARY_DIR}/tesseraConfig.cmake ${PROJECT_BINARY_DIR}/te
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera.pc.in ${PROJECT_BINARY_DIR}/tessera.pc @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera_scene.pc.in ${PROJECT_BINARY_DIR}/tessera_scene.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/tessera.pc ${PROJECT_BINARY_DIR}/tessera_scene.pc
+configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera_gles1.pc.in ${PROJECT_BINARY_DIR}/tessera_gles1.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/tessera.pc ${PROJECT_BINARY_DIR}/tessera_scene.pc ${PROJECT_BINARY_DIR}/tessera_gles1.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,6 +1,6 @@
 # The engine: public API in include/tessera, one folder per pipeline stage in
-# src/ (frontend -> vertex -> setup -> binner -> raster -> framebuffer), and
-# the GL ES 1.1 facade in src/gles1.
+# src/ (frontend -> vertex -> setup -> binner -> raster -> framebuffer).
+# Beside it: the scene loader (scene/) and the GL ES 1.1 facade (gles1/).
 file(GLOB_RECURSE TESSERA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE TESSERA_ENGINE_ISA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.isa.cpp)
 list(REMOVE_ITEM TESSERA_ENGINE_SOURCES ${TESSERA_ENGINE_ISA_SOURCES})

@@ -1,6 +1,6 @@
 // The extern "C" GL entry points: each forwards to the calling thread's
 // current context (GL's model), or records GL_INVALID_OPERATION without one.
-#include "gles1/context.h"
+#include "context.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>

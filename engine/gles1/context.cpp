@@ -1,4 +1,4 @@
-#include "gles1/context.h"
+#include "context.h"
 
 #include <tessera/error.h>
 
