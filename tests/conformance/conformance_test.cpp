@@ -5,8 +5,10 @@
 // 0.01% of pixels on such scenes: the bar leaves room for rounding, not for
 // a different fill rule, snapping or interpolation.
 //
-// On failure (or with TESSERA_CONFORMANCE_WRITE_IMAGES=1) the test writes
-// <scene>.tessera.png, <scene>.llvmpipe.png and <scene>.diff.png (see
+// Every scene runs once per instruction set (scalar, SSE4, AVX2; a level the
+// CPU lacks is skipped). On failure (or with TESSERA_CONFORMANCE_WRITE_IMAGES=1)
+// the test writes <scene>.<isa>.tessera.png, <scene>.llvmpipe.png and
+// <scene>.<isa>.diff.png (see
 // write_diff_image) into TESSERA_CONFORMANCE_OUT_DIR. On failure, when some
 // pixel differs by more than 8/255, or with TESSERA_CONFORMANCE_VERBOSE=1,
 // it prints the worst pixels with both colors and both depths.
@@ -25,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 namespace tessera::conformance {
 namespace {
@@ -99,17 +102,25 @@ void print_worst_pixels(const std::vector<std::uint8_t>& ours, const Framebuffer
     }
 }
 
-class Conformance : public ::testing::TestWithParam<std::string> {};
+// (scene name, instruction set): the bar holds for every kernel set.
+using Param = std::tuple<std::string, SimdLevel>;
+class Conformance : public ::testing::TestWithParam<Param> {};
 
 TEST_P(Conformance, MatchesLlvmpipe) {
-    const fs::path file = kSceneDir / (GetParam() + ".json");
+    const std::string name = std::get<0>(GetParam());
+    const SimdLevel simd = std::get<1>(GetParam());
+    if (static_cast<int>(simd) > static_cast<int>(detect_simd_level()))
+        GTEST_SKIP() << to_string(simd) << " is not supported by this CPU";
+    const fs::path file = kSceneDir / (name + ".json");
     for (const fs::path& m : missing_mesh_files(file))
         GTEST_SKIP() << "model file " << m << " is missing (the shared models belong beside the repo)";
 
     const scene::Scene scene = scene::load_scene(file);
     const int w = scene.width, h = scene.height;
 
-    Device device;
+    DeviceOptions device_options;
+    device_options.simd = simd;
+    Device device(device_options);
     const Frame frame = scene.make_frame();
     Framebuffer fb(w, h);
     FrameStats stats;
@@ -122,7 +133,8 @@ TEST_P(Conformance, MatchesLlvmpipe) {
 
     const ImageDiff d = compare_rgba8(ours, ref, w, h);
     const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= kMinPsnr;
-    std::printf("%s: %s; tessera drew %llu of %llu triangles\n", GetParam().c_str(), d.summary().c_str(),
+    std::printf("%s (%s): %s; tessera drew %llu of %llu triangles\n", name.c_str(), to_string(simd),
+                d.summary().c_str(),
                 static_cast<unsigned long long>(stats.triangles_drawn),
                 static_cast<unsigned long long>(stats.triangles_in));
     const char* verbose = std::getenv("TESSERA_CONFORMANCE_VERBOSE");
@@ -135,10 +147,12 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     if (!pass || (always && *always && *always != '0')) {
         const fs::path out = TESSERA_CONFORMANCE_OUT_DIR;
         fs::create_directories(out);
-        write_rgba8(out / (GetParam() + ".tessera.png"), ours, w, h);
-        write_rgba8(out / (GetParam() + ".llvmpipe.png"), ref, w, h);
-        write_diff_image(out / (GetParam() + ".diff.png"), ours, ref, w, h);
-        std::printf("images written to %s/%s.{tessera,llvmpipe,diff}.png\n", out.c_str(), GetParam().c_str());
+        const std::string stem = name + "." + to_string(simd);
+        write_rgba8(out / (stem + ".tessera.png"), ours, w, h);
+        write_rgba8(out / (name + ".llvmpipe.png"), ref, w, h);
+        write_diff_image(out / (stem + ".diff.png"), ours, ref, w, h);
+        std::printf("images written to %s/%s.{tessera,diff}.png and %s.llvmpipe.png\n", out.c_str(), stem.c_str(),
+                    name.c_str());
     }
     EXPECT_LE(d.fraction_over_1(), kMaxFractionOver1) << d.summary();
     EXPECT_GE(d.psnr, kMinPsnr) << d.summary();
@@ -146,14 +160,17 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     EXPECT_GE(drawn_fraction(ref, scene), 0.05) << "the reference image is mostly clear color";
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-    std::string n = info.param;
+std::string test_name(const ::testing::TestParamInfo<Param>& info) {
+    std::string n = std::get<0>(info.param) + "_" + to_string(std::get<1>(info.param));
     for (char& c : n)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Conformance, ::testing::ValuesIn(scene_names()), test_name);
+INSTANTIATE_TEST_SUITE_P(Scenes, Conformance,
+                         ::testing::Combine(::testing::ValuesIn(scene_names()),
+                                            ::testing::Values(SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2)),
+                         test_name);
 
 TEST(ConformanceSuite, HasAtLeastTwelveScenes) { EXPECT_GE(scene_names().size(), 12u) << kSceneDir; }
 

@@ -90,5 +90,32 @@ TEST(OsmesaOracle, DiffuseLightingHasKnownColor) {
     EXPECT_EQ(pixel_at(img, 8, 8, 4, 4), glm::ivec4(153, 51, 255, 255));
 }
 
+
+TEST(OsmesaOracle, LightsHomogeneousPositionsAtPOverW) {
+    // Mesa lights with the undivided eye position; the oracle divides flat
+    // lit objects' positions by w itself, so a quad given with w = 2 must
+    // look exactly like the same quad with w = 1 under a point light, and a
+    // smooth one (which it cannot replay) must be refused.
+    scene::Scene s = pixel_scene(8, 8);
+    s.light_model.ambient = {0, 0, 0, 1};
+    Light point;
+    point.position = {2, 3, 5, 1};
+    s.world_lights.push_back(point);
+    std::vector<glm::vec4> pos, col;
+    add_rect(pos, col, 0, 0, 8, 8, {1, 1, 1, 1});
+    scene::Object o = unlit_triangles(s, pos, {});
+    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
+    o.state.lighting = true;
+    o.state.light_count = 1;
+    s.objects.push_back(o);
+    const glm::ivec4 w1 = pixel_at(render_with_osmesa(s), 8, 8, 4, 4);
+    for (auto& p : s.objects[0].mesh.positions) p *= 2.0f;
+    const glm::ivec4 w2 = pixel_at(render_with_osmesa(s), 8, 8, 4, 4);
+    EXPECT_EQ(w1, w2);
+    EXPECT_GT(w1.r, 0);
+    s.objects[0].state.shade_model = ShadeModel::Smooth;
+    EXPECT_THROW(render_with_osmesa(s), OracleError);
+}
+
 }  // namespace
 }  // namespace tessera::conformance
