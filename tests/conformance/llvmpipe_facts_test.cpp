@@ -147,9 +147,10 @@ TEST(LlvmpipeFacts, UnlitVertexColorsAreClampedBeforeInterpolation) {
 
 TEST(LlvmpipeFacts, ColorMaterialTakesTheUnclampedColor) {
     // GL 1.x does not clamp the current color: with color_material, a color
-    // of 2 lit by a diffuse light of 0.3 gives 0.6, not 0.3. (pipeline.md
-    // only says vertex colors are clamped before interpolation; the
-    // conformance scenes keep color-material colors inside [0, 1].)
+    // of 2 lit by a diffuse light of 0.3 gives 0.6, not 0.3 (the clamp is
+    // applied to the lit result). pipeline.md only says colors are clamped
+    // before interpolation; tessera agrees with Mesa here, and the scene
+    // lit_color_material_vertex_colors uses a color of (1.4, 0.5, -0.2).
     scene::Scene s = pixel_scene(8, 8);
     s.light_model.ambient = {0, 0, 0, 1};
     Light l;
