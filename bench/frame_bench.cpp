@@ -52,7 +52,8 @@ void BM_Frame(benchmark::State& state, const std::string& name, tessera::SimdLev
 
 void register_all() {
     for (const char* name : {"default.json", "spotlights.json", "bunny.json"})
-        for (auto level : {tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2})
+        for (auto level : {tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2,
+                           tessera::SimdLevel::AVX512})
             benchmark::RegisterBenchmark((std::string("frame/") + name + "/" + tessera::to_string(level)).c_str(),
                                          BM_Frame, std::string(name), level)
                 ->Arg(1)

@@ -1,7 +1,7 @@
 // tessera-dump: renders a tessera-scene/1 file to an image.
 //
 //   tessera-dump SCENE.json -o OUT.png [--threads N] [--tile-size N]
-//                [--frames N] [--simd auto|scalar|sse4|avx2] [--stats]
+//                [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--stats]
 //
 // Exit codes: 0 success, 2 bad input (message on stderr), 1 other failure.
 #include "image_io.h"
@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: tessera-dump SCENE.json -o OUT.{png,exr,tif,...} [--threads N] [--tile-size N]\n"
-    "                    [--frames N] [--simd auto|scalar|sse4|avx2] [--stats]\n";
+    "                    [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--stats]\n";
 
 struct BadInput {
     std::string message;
@@ -50,9 +50,9 @@ int parse_int(std::string_view flag, std::string_view text, int lo, int hi) {
 
 tessera::SimdLevel parse_simd(std::string_view text) {
     for (auto level : {tessera::SimdLevel::Auto, tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4,
-                       tessera::SimdLevel::AVX2})
+                       tessera::SimdLevel::AVX2, tessera::SimdLevel::AVX512})
         if (text == tessera::to_string(level)) return level;
-    throw BadInput{"--simd: expected auto, scalar, sse4 or avx2, got '" + std::string(text) + "'"};
+    throw BadInput{"--simd: expected auto, scalar, sse4, avx2 or avx512, got '" + std::string(text) + "'"};
 }
 
 Options parse_args(int argc, char** argv) {

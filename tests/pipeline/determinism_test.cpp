@@ -58,7 +58,7 @@ TEST_P(Determinism, SimdLevelsWithinOneStep) {
     tessera::DeviceOptions o;
     o.simd = tessera::SimdLevel::Scalar;
     const std::vector<std::uint8_t> scalar = render(scene, o);
-    for (auto level : {tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2}) {
+    for (auto level : {tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2, tessera::SimdLevel::AVX512}) {
         if (static_cast<int>(level) > static_cast<int>(best)) continue;
         o.simd = level;
         const std::vector<std::uint8_t> img = render(scene, o);

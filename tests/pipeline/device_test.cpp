@@ -147,7 +147,8 @@ TEST(Device, NonFiniteTrianglesAreDroppedAndCounted) {
 
 TEST(Device, EverySimdLevelTheCpuHasCanBeChosen) {
     const tessera::SimdLevel best = tessera::detect_simd_level();
-    for (auto level : {tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2}) {
+    for (auto level : {tessera::SimdLevel::Scalar, tessera::SimdLevel::SSE4, tessera::SimdLevel::AVX2,
+                       tessera::SimdLevel::AVX512}) {
         DeviceOptions o;
         o.simd = level;
         if (static_cast<int>(level) > static_cast<int>(best)) {

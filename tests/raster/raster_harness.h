@@ -113,8 +113,8 @@ inline std::vector<std::uint8_t> bytes(const Framebuffer& fb) { return fb.read_r
 inline std::vector<SimdLevel> supported_levels() {
     std::vector<SimdLevel> v{SimdLevel::Scalar};
     const SimdLevel best = detect_simd_level();
-    if (best == SimdLevel::SSE4 || best == SimdLevel::AVX2) v.push_back(SimdLevel::SSE4);
-    if (best == SimdLevel::AVX2) v.push_back(SimdLevel::AVX2);
+    for (SimdLevel l : {SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
+        if (static_cast<int>(l) <= static_cast<int>(best)) v.push_back(l);
     return v;
 }
 

@@ -29,7 +29,7 @@
 namespace tessera {
 
 // Instruction set the kernels use. Auto picks the best the CPU supports.
-enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2 };
+enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2, AVX512 };
 TESSERA_API const char* to_string(SimdLevel level);
 
 struct DeviceOptions {

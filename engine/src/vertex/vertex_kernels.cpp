@@ -5,6 +5,7 @@ namespace tessera::detail {
 
 VertexKernels vertex_kernels_for(SimdLevel level) {
     switch (level) {
+        case SimdLevel::AVX512: return {&isa_avx512::shade_vertices};
         case SimdLevel::AVX2: return {&isa_avx2::shade_vertices};
         case SimdLevel::SSE4: return {&isa_sse4::shade_vertices};
         case SimdLevel::Scalar:
