@@ -36,6 +36,9 @@ struct DeviceOptions {
     int threads = 0;          // worker threads; 0 = all cores
     int tile_size = 64;       // square screen tiles, a power of two in 16..256
     SimdLevel simd = SimdLevel::Auto;
+    // Run every draw through the generic kernels instead of the variants
+    // specialized for its state (for measuring what specialization buys).
+    bool generic_kernels = false;
     // Optional caller-owned oneTBB arena: if set, workers run in it and
     // `threads` is ignored. It must outlive the Device.
     tbb::task_arena* arena = nullptr;
@@ -63,6 +66,10 @@ struct FrameStats {
     std::uint64_t triangles_rejected = 0; // entirely outside a plane (part of triangles_clipped)
     std::uint64_t triangles_drawn = 0;    // set up and binned
     std::uint64_t pixels_shaded = 0;      // fragments that passed coverage and depth
+    std::uint64_t draws_rejected = 0;     // whole draws skipped: bounding box outside the frustum
+    // One line per draw, in order: the kernel variants it ran (vertex and
+    // raster), or why it was skipped. Filled only when stats are requested.
+    std::vector<std::string> draw_kernels;
 };
 
 class TESSERA_API Fence {

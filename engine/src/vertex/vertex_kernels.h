@@ -32,4 +32,8 @@ struct VertexKernels {
 // level must not be Auto.
 VertexKernels vertex_kernels_for(SimdLevel level);
 
+// Name of the variant shade_vertices runs for these uniforms (the same on
+// every instruction set), e.g. "unlit", "directional_diffuse", "generic".
+const char* vertex_kernel_name(const VertexUniforms& u);
+
 }  // namespace tessera::detail
