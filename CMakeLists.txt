@@ -43,6 +43,7 @@ add_subdirectory(engine)
 add_subdirectory(engine/scene)
 add_subdirectory(engine/gles1)
 include(TesseraInstall)
+include(TesseraDocs)
 
 if(TESSERA_BUILD_APPS)
   add_subdirectory(apps)

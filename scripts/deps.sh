@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev
   libglm-dev libtbb-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev
-  libgtest-dev libbenchmark-dev zlib1g-dev libosmesa6-dev mesa-common-dev
+  libgtest-dev libbenchmark-dev zlib1g-dev libosmesa6-dev mesa-common-dev doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

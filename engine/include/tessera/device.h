@@ -1,15 +1,16 @@
-// tessera: the device, frames and their statistics.
-//
-// Thread-safety contract:
-// - A Device may be used from one caller thread at a time (calls on one
-//   Device are not synchronized against each other).
-// - Device::submit() returns at once; the frame is processed by the device's
-//   frontend thread (vertex shading, setup, binning) and its worker threads
-//   (rasterization). The Frame, the meshes it references and the target
-//   Framebuffer must stay alive and must not be touched by the caller until
-//   the frame's fence has been waited on (or Device::finish() returned).
-// - Frames are processed in submission order.
-// - No global state: two Devices are independent.
+/// @file
+/// tessera: the device, frames and their statistics.
+///
+/// Thread-safety contract:
+/// - A Device may be used from one caller thread at a time (calls on one
+///   Device are not synchronized against each other).
+/// - Device::submit() returns at once; the frame is processed by the device's
+///   frontend thread (vertex shading, setup, binning) and its worker threads
+///   (rasterization). The Frame, the meshes it references and the target
+///   Framebuffer must stay alive and must not be touched by the caller until
+///   the frame's fence has been waited on (or Device::finish() returned).
+/// - Frames are processed in submission order.
+/// - No global state: two Devices are independent.
 #pragma once
 
 #include <tessera/export.h>
@@ -28,19 +29,19 @@
 
 namespace tessera {
 
-// Instruction set the kernels use. Auto picks the best the CPU supports.
+/// Instruction set the kernels use. Auto picks the best the CPU supports.
 enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2, AVX512 };
 TESSERA_API const char* to_string(SimdLevel level);
 
 struct DeviceOptions {
-    int threads = 0;          // worker threads; 0 = all cores
-    int tile_size = 64;       // square screen tiles, a power of two in 16..256
+    int threads = 0;          ///< worker threads; 0 = all cores
+    int tile_size = 64;       ///< square screen tiles, a power of two in 16..256
     SimdLevel simd = SimdLevel::Auto;
-    // Run every draw through the generic kernels instead of the variants
-    // specialized for its state (for measuring what specialization buys).
+    /// Run every draw through the generic kernels instead of the variants
+    /// specialized for its state (for measuring what specialization buys).
     bool generic_kernels = false;
-    // Optional caller-owned oneTBB arena: if set, workers run in it and
-    // `threads` is ignored. It must outlive the Device.
+    /// Optional caller-owned oneTBB arena: if set, workers run in it and
+    /// `threads` is ignored. It must outlive the Device.
     tbb::task_arena* arena = nullptr;
 };
 
@@ -49,36 +50,36 @@ struct Draw {
     DrawState state;
 };
 
-// A recorded frame: a clear followed by draws, in order.
+/// A recorded frame: a clear followed by draws, in order.
 struct Frame {
-    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // clamped to [0,1]
-    float clear_depth = 1.0f;                        // [0,1]
+    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  ///< clamped to [0,1]
+    float clear_depth = 1.0f;                        ///< [0,1]
     bool clear = true;
     std::vector<Draw> draws;
 };
 
-// Counters of one frame. "Triangles" are the primitives after assembly.
+/// Counters of one frame. "Triangles" are the primitives after assembly.
 struct FrameStats {
-    std::uint64_t triangles_in = 0;       // assembled triangles
-    std::uint64_t triangles_dropped = 0;  // non-finite position (object or clip space)
-    std::uint64_t triangles_culled = 0;   // rejected by facing or zero area (incl. after clipping)
-    std::uint64_t triangles_clipped = 0;  // entirely outside the frustum or a clip plane, or that needed a real clip
-    std::uint64_t triangles_rejected = 0; // entirely outside a plane (part of triangles_clipped)
-    std::uint64_t triangles_drawn = 0;    // set up and binned
-    std::uint64_t pixels_shaded = 0;      // fragments that passed coverage and depth
-    std::uint64_t draws_rejected = 0;     // whole draws skipped: bounding box outside the frustum
-    // One line per draw, in order: the kernel variants it ran (vertex and
-    // raster), or why it was skipped. Filled only when stats are requested.
+    std::uint64_t triangles_in = 0;       ///< assembled triangles
+    std::uint64_t triangles_dropped = 0;  ///< non-finite position (object or clip space)
+    std::uint64_t triangles_culled = 0;   ///< rejected by facing or zero area (incl. after clipping)
+    std::uint64_t triangles_clipped = 0;  ///< entirely outside the frustum or a clip plane, or that needed a real clip
+    std::uint64_t triangles_rejected = 0; ///< entirely outside a plane (part of triangles_clipped)
+    std::uint64_t triangles_drawn = 0;    ///< set up and binned
+    std::uint64_t pixels_shaded = 0;      ///< fragments that passed coverage and depth
+    std::uint64_t draws_rejected = 0;     ///< whole draws skipped: bounding box outside the frustum
+    /// One line per draw, in order: the kernel variants it ran (vertex and
+    /// raster), or why it was skipped. Filled only when stats are requested.
     std::vector<std::string> draw_kernels;
 };
 
 class TESSERA_API Fence {
 public:
     Fence() = default;
-    void wait();                 // blocks until the frame is done; rethrows its error
+    void wait();                 ///< blocks until the frame is done; rethrows its error
     bool ready() const;
 
-    struct State;  // opaque; shared by the fence and the device
+    struct State;  ///< opaque; shared by the fence and the device
 private:
     friend class Device;
     std::shared_ptr<State> state_;
@@ -91,22 +92,22 @@ public:
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
-    // Queues `frame` for drawing into `target`. Throws tessera::Error on
-    // invalid arguments (found before anything is queued).
+    /// Queues `frame` for drawing into `target`. Throws tessera::Error on
+    /// invalid arguments (found before anything is queued).
     Fence submit(const Frame& frame, Framebuffer& target, FrameStats* stats = nullptr);
-    // Waits for every submitted frame.
+    /// Waits for every submitted frame.
     void finish();
 
     int threads() const;
     int tile_size() const;
-    SimdLevel simd() const;  // the level actually used (never Auto)
+    SimdLevel simd() const;  ///< the level actually used (never Auto)
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 
-// Best level the running CPU supports.
+/// Best level the running CPU supports.
 TESSERA_API SimdLevel detect_simd_level();
 
 }  // namespace tessera

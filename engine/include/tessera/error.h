@@ -1,10 +1,11 @@
-// tessera: errors.
-//
-// Contract: every public call that is given invalid arguments throws
-// tessera::Error at that call, with a message naming the argument and why it
-// is wrong. Nothing in tessera reports errors any other way (no error codes,
-// no global error state). The GL ES facade (issue 4) translates these into
-// glGetError codes at its boundary.
+/// @file
+/// tessera: errors.
+///
+/// Contract: every public call that is given invalid arguments throws
+/// tessera::Error at that call, with a message naming the argument and why it
+/// is wrong. Nothing in tessera reports errors any other way (no error codes,
+/// no global error state). The GL ES facade (issue 4) translates these into
+/// glGetError codes at its boundary.
 #pragma once
 
 #include <tessera/export.h>

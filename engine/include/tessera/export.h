@@ -1,5 +1,6 @@
-// Symbol visibility: tessera's libraries are built with hidden visibility;
-// only what is marked TESSERA_API is exported from the shared libraries.
+/// @file
+/// Symbol visibility: tessera's libraries are built with hidden visibility;
+/// only what is marked TESSERA_API is exported from the shared libraries.
 #pragma once
 
 #if defined(__GNUC__) || defined(__clang__)

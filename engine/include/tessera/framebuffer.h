@@ -1,10 +1,11 @@
-// tessera: color and depth targets.
-//
-// A Framebuffer either owns its memory or wraps caller memory (borrowed: the
-// caller keeps it alive while any frame drawing into it is in flight).
-// Rows are stored bottom row first (row 0 is window y = 0, as OpenGL);
-// `stride_bytes` is the distance between rows. Color is RGBA8 (one byte per
-// channel, R first); depth is 32-bit float.
+/// @file
+/// tessera: color and depth targets.
+///
+/// A Framebuffer either owns its memory or wraps caller memory (borrowed: the
+/// caller keeps it alive while any frame drawing into it is in flight).
+/// Rows are stored bottom row first (row 0 is window y = 0, as OpenGL);
+/// `stride_bytes` is the distance between rows. Color is RGBA8 (one byte per
+/// channel, R first); depth is 32-bit float.
 #pragma once
 
 #include <tessera/export.h>
@@ -20,13 +21,13 @@ enum class PixelFormat : std::uint8_t { RGBA8 };
 
 class TESSERA_API Framebuffer {
 public:
-    // Owned storage: width x height color (and depth, if with_depth).
-    // Throws tessera::Error if width or height is outside 1..16384.
+    /// Owned storage: width x height color (and depth, if with_depth).
+    /// Throws tessera::Error if width or height is outside 1..16384.
     Framebuffer(int width, int height, bool with_depth = true);
 
-    // Borrowed storage. `color` must hold height rows of stride_bytes each
-    // (stride_bytes >= 4 * width); `depth` may be null (no depth buffer) or
-    // hold width * height floats, tightly packed, bottom row first.
+    /// Borrowed storage. `color` must hold height rows of stride_bytes each
+    /// (stride_bytes >= 4 * width); `depth` may be null (no depth buffer) or
+    /// hold width * height floats, tightly packed, bottom row first.
     Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
                 float* depth);
 
@@ -44,8 +45,8 @@ public:
     float* depth() { return depth_; }  // null without a depth buffer
     const float* depth() const { return depth_; }
 
-    // Copy of the color buffer as tightly packed RGBA8, TOP row first (the
-    // order image files use).
+    /// Copy of the color buffer as tightly packed RGBA8, TOP row first (the
+    /// order image files use).
     std::vector<std::uint8_t> read_rgba8_top_down() const;
 
 private:

@@ -1,22 +1,23 @@
-// tessera/gles1.h: an OpenGL ES 1.1-style immediate facade over tessera.
-//
-// Existing fixed-function code moves onto tessera by changing its context
-// creation: create a context on a Device and a Framebuffer, make it current
-// on the thread, and the usual gl* calls record draws into frames that the
-// device renders. Semantics are OpenGL ES 1.1's, including the error model:
-// an invalid call sets the context's error flag (first error wins until
-// glGetError reads it) and has no other effect.
-//
-// Subset: the common-profile calls below. GL_LIGHT_MODEL_LOCAL_VIEWER is
-// accepted as an extension (desktop GL's value); blending supports the pairs
-// (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE) and (GL_ONE, GL_ZERO);
-// the viewport must cover the whole framebuffer (other viewports set
-// GL_INVALID_VALUE). Vertex arrays are read at the draw call, as in GL.
-//
-// Threads: a context is current on at most one thread; each thread has its
-// own current context (the one piece of thread-local state in tessera, as
-// GL's model requires). Frames are submitted to the device at glClear after
-// draws, glFlush and glFinish; glFinish waits for them.
+/// @file
+/// tessera/gles1.h: an OpenGL ES 1.1-style immediate facade over tessera.
+///
+/// Existing fixed-function code moves onto tessera by changing its context
+/// creation: create a context on a Device and a Framebuffer, make it current
+/// on the thread, and the usual gl* calls record draws into frames that the
+/// device renders. Semantics are OpenGL ES 1.1's, including the error model:
+/// an invalid call sets the context's error flag (first error wins until
+/// glGetError reads it) and has no other effect.
+///
+/// Subset: the common-profile calls below. GL_LIGHT_MODEL_LOCAL_VIEWER is
+/// accepted as an extension (desktop GL's value); blending supports the pairs
+/// (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE) and (GL_ONE, GL_ZERO);
+/// the viewport must cover the whole framebuffer (other viewports set
+/// GL_INVALID_VALUE). Vertex arrays are read at the draw call, as in GL.
+///
+/// Threads: a context is current on at most one thread; each thread has its
+/// own current context (the one piece of thread-local state in tessera, as
+/// GL's model requires). Frames are submitted to the device at glClear after
+/// draws, glFlush and glFinish; glFinish waits for them.
 #pragma once
 
 #include <tessera/device.h>
@@ -120,20 +121,20 @@ typedef float GLclampf;
 
 namespace tessera::gles1 {
 
-// A GL ES 1.1 context drawing into `target` through `device`; both must
-// outlive it. Destroying a context finishes its frames.
+/// A GL ES 1.1 context drawing into `target` through `device`; both must
+/// outlive it. Destroying a context finishes its frames.
 class Context;
 
 TESSERA_API Context* create_context(Device& device, Framebuffer& target);
 TESSERA_API void destroy_context(Context* context);
-// Makes `context` current on the calling thread (null: none).
+/// Makes `context` current on the calling thread (null: none).
 TESSERA_API void make_current(Context* context);
 TESSERA_API Context* current_context();
 
 }  // namespace tessera::gles1
 
-// The GL calls act on the calling thread's current context; without one they
-// do nothing (glGetError returns GL_INVALID_OPERATION).
+/// The GL calls act on the calling thread's current context; without one they
+/// do nothing (glGetError returns GL_INVALID_OPERATION).
 extern "C" {
 TESSERA_API void glViewport(GLint x, GLint y, GLsizei width, GLsizei height);
 TESSERA_API void glMatrixMode(GLenum mode);

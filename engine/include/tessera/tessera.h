@@ -1,5 +1,6 @@
-// tessera: a tile-based, SIMD, multithreaded software rasterizer of the
-// OpenGL ES 1.1 fixed-function pipeline. Include this for the whole API.
+/// @file
+/// tessera: a tile-based, SIMD, multithreaded software rasterizer of the
+/// OpenGL ES 1.1 fixed-function pipeline. Include this for the whole API.
 #pragma once
 
 #include <tessera/device.h>

@@ -1,13 +1,14 @@
-// tessera::scene: the `tessera-scene/1` loader (../shared/spec/scene-format.md).
-//
-// A separate library (target tessera::scene): an embedder that draws its own
-// geometry links only tessera::engine and never JSON or mesh parsing.
-//
-// Errors: load_scene / parse_scene throw tessera::scene::SceneError whose
-// message starts with the JSON path of the offending value, e.g.
-// "objects[2].material.shininess: must be a finite number >= 0", or names the
-// file that could not be read or parsed. Non-finite coordinates in mesh files
-// are not errors (the engine drops and counts those triangles).
+/// @file
+/// tessera::scene: the `tessera-scene/1` loader (../shared/spec/scene-format.md).
+///
+/// A separate library (target tessera::scene): an embedder that draws its own
+/// geometry links only tessera::engine and never JSON or mesh parsing.
+///
+/// Errors: load_scene / parse_scene throw tessera::scene::SceneError whose
+/// message starts with the JSON path of the offending value, e.g.
+/// "objects[2].material.shininess: must be a finite number >= 0", or names the
+/// file that could not be read or parsed. Non-finite coordinates in mesh files
+/// are not errors (the engine drops and counts those triangles).
 #pragma once
 
 #include <tessera/device.h>
@@ -32,26 +33,26 @@ public:
     explicit SceneError(const std::string& what) : tessera::Error(what) {}
 };
 
-// Primitive kinds of the format, including points and lines (issue 6).
+/// Primitive kinds of the format, including points and lines (issue 6).
 enum class PrimitiveKind : std::uint8_t {
     Triangles, TriangleStrip, TriangleFan, Points, Lines, LineStrip, LineLoop
 };
 
-// Geometry owned by the scene. Arrays that a mesh does not have are empty.
-// `indices` may be empty (vertices taken in order).
-// The loader gives every triangle mesh as an indexed triangle list: strips,
-// fans (inline, PLY tristrips) and polygons are converted when read, with the
-// provoking vertex kept last (odd strip triangle i is (i+1, i, i+2)). Points
-// and lines keep their primitive and their indices as given.
+/// Geometry owned by the scene. Arrays that a mesh does not have are empty.
+/// `indices` may be empty (vertices taken in order).
+/// The loader gives every triangle mesh as an indexed triangle list: strips,
+/// fans (inline, PLY tristrips) and polygons are converted when read, with the
+/// provoking vertex kept last (odd strip triangle i is (i+1, i, i+2)). Points
+/// and lines keep their primitive and their indices as given.
 struct TESSERA_API MeshData {
     PrimitiveKind primitive = PrimitiveKind::Triangles;
     std::vector<glm::vec4> positions;
     std::vector<glm::vec3> normals;
-    std::vector<glm::vec4> colors;  // as in the file (clamping is the engine's job)
+    std::vector<glm::vec4> colors;  ///< as in the file (clamping is the engine's job)
     std::vector<glm::vec2> texcoords;
     std::vector<std::uint32_t> indices;
 
-    // A view for the engine (triangle primitives only).
+    /// A view for the engine (triangle primitives only).
     tessera::Mesh view() const;
 };
 
@@ -63,17 +64,17 @@ enum class TextureEnv : std::uint8_t { Modulate, Replace, Decal, Add, Blend };
 enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };
 
 struct TextureDesc {
-    std::filesystem::path file;  // resolved against the scene file's folder
+    std::filesystem::path file;  ///< resolved against the scene file's folder
     TextureFilter min_filter = TextureFilter::NearestMipmapLinear;
     TextureFilter mag_filter = TextureFilter::Linear;
     TextureWrap wrap_s = TextureWrap::Repeat, wrap_t = TextureWrap::Repeat;
     TextureEnv env = TextureEnv::Modulate;
-    glm::vec4 env_color{0.0f};  // clamped to [0,1]
+    glm::vec4 env_color{0.0f};  ///< clamped to [0,1]
 };
 
 struct FogDesc {
     FogMode mode = FogMode::Linear;
-    glm::vec4 color{0.0f};  // clamped to [0,1]
+    glm::vec4 color{0.0f};  ///< clamped to [0,1]
     float density = 1.0f, start = 0.0f, end = 1.0f;
 };
 
@@ -84,36 +85,36 @@ struct AlphaTestDesc {
 
 struct Object {
     MeshData mesh;
-    // Complete per-draw state: model/view/projection, materials, the scene's
-    // lights already in eye space, light model, every per-object key.
+    /// Complete per-draw state: model/view/projection, materials, the scene's
+    /// lights already in eye space, light model, every per-object key.
     DrawState state;
-    // Keys of the "points, lines, textures, fog" section (issue 6).
+    /// Keys of the "points, lines, textures, fog" section (issue 6).
     float point_size = 1.0f;
     float line_width = 1.0f;
     std::optional<TextureDesc> texture;
     std::optional<AlphaTestDesc> alpha_test;
     std::optional<FogDesc> fog;
-    std::optional<glm::ivec4> scissor;  // x, y, width, height
+    std::optional<glm::ivec4> scissor;  ///< x, y, width, height
 };
 
 struct TESSERA_API Scene {
     int width = 0, height = 0;
-    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // clamped to [0,1]
+    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  ///< clamped to [0,1]
     float clear_depth = 1.0f;
     glm::mat4 projection{1.0f};
     glm::mat4 view{1.0f};
     LightModel light_model{};
-    std::vector<Light> world_lights;  // as in the file (world space)
+    std::vector<Light> world_lights;  ///< as in the file (world space)
     std::vector<Object> objects;
 
-    // The frame that draws this scene; it references this Scene's meshes,
-    // which must outlive it.
+    /// The frame that draws this scene; it references this Scene's meshes,
+    /// which must outlive it.
     tessera::Frame make_frame() const;
 };
 
-// Reads and validates a scene file; relative paths resolve against its folder.
+/// Reads and validates a scene file; relative paths resolve against its folder.
 TESSERA_API Scene load_scene(const std::filesystem::path& file);
-// Same, from JSON text; relative paths resolve against base_dir.
+/// Same, from JSON text; relative paths resolve against base_dir.
 TESSERA_API Scene parse_scene(std::string_view json, const std::filesystem::path& base_dir);
 
 }  // namespace tessera::scene
