@@ -24,6 +24,10 @@ build_and_test() {  # name, ctest args, cmake args...
 }
 
 build_and_test release "" -DCMAKE_BUILD_TYPE=Release
+# The API reference builds from the headers (Doxygen).
+cmake --build "$root/build-tests/release" --target tessera_docs >/dev/null
+test -f "$root/build-tests/release/docs/html/classtessera_1_1Device.html"
+echo "tessera: API reference built (build-tests/release/docs/html)"
 if [ $quick -eq 0 ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
