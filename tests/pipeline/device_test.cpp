@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -158,6 +159,106 @@ TEST(Device, EverySimdLevelTheCpuHasCanBeChosen) {
         Device device(o);
         EXPECT_EQ(device.simd(), level);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Renders a frame with a quad of a known color into a target of `format`.
+std::vector<std::uint8_t> render_quad_into(tessera::PixelFormat format, std::vector<std::uint8_t>& memory,
+                                           std::size_t stride, bool clear) {
+    Device device;
+    const int w = 9, h = 7;
+    Framebuffer fb(w, h, format, memory.data(), stride, nullptr);
+    FullScreenQuad quad;
+    Frame frame;
+    frame.clear = clear;
+    frame.clear_color = {0.0f, 0.0f, 0.0f, 1.0f};
+    Draw d = quad.draw({0.2f, 0.6f, 1.0f, 0.5f});
+    d.state.blend = tessera::BlendMode::Add;
+    frame.draws.push_back(d);
+    device.submit(frame, fb).wait();
+    return fb.read_rgba8_top_down();
+}
+
+TEST(Device, EveryPixelFormatHoldsTheSameEightBitColors) {
+    const int w = 9, h = 7;
+    // round(0.2 * 255) = 51, round(0.6 * 255) = 153, 255, round(0.5 * 255) = 128 (half to even: 127.5 -> 128)
+    const std::uint8_t expected[4] = {51, 153, 255, 255};  // alpha: 0.5 added to the cleared 1.0, saturated
+    for (auto format : {tessera::PixelFormat::RGBA8, tessera::PixelFormat::BGRA8, tessera::PixelFormat::RGBA32F}) {
+        const std::size_t stride = tessera::bytes_per_pixel(format) * w + 8;
+        std::vector<std::uint8_t> memory(stride * h, 0);
+        const auto rgba = render_quad_into(format, memory, stride, true);
+        for (int i = 0; i < w * h; ++i)
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(rgba[4 * i + c], expected[c]) << "format " << int(format);
+        const std::uint8_t* p = memory.data();
+        if (format == tessera::PixelFormat::BGRA8) {
+            EXPECT_EQ(p[0], 255);
+            EXPECT_EQ(p[2], 51);
+        } else if (format == tessera::PixelFormat::RGBA32F) {
+            float r;
+            std::memcpy(&r, p, 4);
+            EXPECT_EQ(r, 51.0f / 255.0f);
+        }
+        EXPECT_EQ(memory[tessera::bytes_per_pixel(format) * w], 0) << "row padding untouched";
+    }
+}
+
+TEST(Device, BlendingReadsTheTargetInItsOwnFormat) {
+    // Without a clear, an additive draw adds to what the caller's buffer holds.
+    const int w = 9, h = 7;
+    const std::size_t stride = 16 * w;
+    std::vector<std::uint8_t> memory(stride * h);
+    for (std::size_t i = 0; i < memory.size() / 4; ++i) {
+        const float v = 0.25f;  // 63.75 -> 64 as 8 bits
+        std::memcpy(memory.data() + 4 * i, &v, 4);
+    }
+    const auto rgba = render_quad_into(tessera::PixelFormat::RGBA32F, memory, stride, false);
+    EXPECT_EQ(rgba[0], 64 + 51);
+    EXPECT_EQ(rgba[1], 64 + 153);
+    EXPECT_EQ(rgba[2], 255);
+}
+
+TEST(Device, WithoutADepthBufferTheDepthTestAlwaysPasses) {
+    Device device;
+    std::vector<std::uint8_t> memory(4 * 8 * 8);
+    Framebuffer fb(8, 8, tessera::PixelFormat::RGBA8, memory.data(), 4 * 8, nullptr);
+    FullScreenQuad near_quad, far_quad;
+    for (auto& p : far_quad.positions) p.z = 0.5f;  // drawn second, farther: wins without a depth buffer
+    Frame frame;
+    frame.draws.push_back(near_quad.draw({1, 0, 0, 1}));
+    frame.draws.push_back(far_quad.draw({0, 1, 0, 1}));
+    device.submit(frame, fb).wait();
+    EXPECT_EQ(pixel(fb, 4, 4)[1], 255);
+    EXPECT_EQ(pixel(fb, 4, 4)[0], 0);
+}
+
+TEST(Device, FramebufferStrideMustHoldARow) {
+    std::vector<std::uint8_t> memory(1024);
+    EXPECT_THROW(Framebuffer(8, 2, tessera::PixelFormat::RGBA32F, memory.data(), 64, nullptr), tessera::Error);
+    EXPECT_NO_THROW(Framebuffer(8, 2, tessera::PixelFormat::RGBA32F, memory.data(), 128, nullptr));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Device, MeshBufferOwnsItsCopy) {
+    FullScreenQuad quad;
+    Draw d = quad.draw({1, 1, 0, 1});
+    const tessera::MeshBuffer copy = tessera::MeshBuffer::copy_of(d.mesh);
+    quad.positions.fill(glm::vec4(0.0f));  // the caller's arrays change: the copy must not
+    d.mesh = copy.view();
+    Device device;
+    Framebuffer fb(8, 8);
+    Frame frame;
+    frame.draws.push_back(d);
+    tessera::FrameStats stats;
+    device.submit(frame, fb, &stats).wait();
+    EXPECT_EQ(stats.pixels_shaded, 64u);
+    EXPECT_EQ(copy.indices.size(), 6u);
+    EXPECT_TRUE(copy.normals.empty());
 }
 
 }  // namespace

@@ -4,8 +4,13 @@
 /// A Framebuffer either owns its memory or wraps caller memory (borrowed: the
 /// caller keeps it alive while any frame drawing into it is in flight).
 /// Rows are stored bottom row first (row 0 is window y = 0, as OpenGL);
-/// `stride_bytes` is the distance between rows. Color is RGBA8 (one byte per
-/// channel, R first); depth is 32-bit float.
+/// `stride_bytes` is the distance between rows. Color formats: RGBA8 and
+/// BGRA8 (one byte per channel, in that order in memory) and RGBA32F (four
+/// floats). The pipeline computes 8-bit colors (pipeline.md 6): an RGBA32F
+/// target receives exactly the 8-bit values divided by 255, and blending
+/// reads it back as 8-bit values. Depth is 32-bit float, or absent (then the
+/// depth test always passes and nothing is written, as in GL without a
+/// depth buffer).
 #pragma once
 
 #include <tessera/export.h>
@@ -17,16 +22,19 @@
 
 namespace tessera {
 
-enum class PixelFormat : std::uint8_t { RGBA8 };
+enum class PixelFormat : std::uint8_t { RGBA8, BGRA8, RGBA32F };
+
+/// Bytes of one pixel of `format`.
+TESSERA_API std::size_t bytes_per_pixel(PixelFormat format);
 
 class TESSERA_API Framebuffer {
 public:
     /// Owned storage: width x height color (and depth, if with_depth).
     /// Throws tessera::Error if width or height is outside 1..16384.
-    Framebuffer(int width, int height, bool with_depth = true);
+    Framebuffer(int width, int height, bool with_depth = true, PixelFormat format = PixelFormat::RGBA8);
 
     /// Borrowed storage. `color` must hold height rows of stride_bytes each
-    /// (stride_bytes >= 4 * width); `depth` may be null (no depth buffer) or
+    /// (stride_bytes >= bytes_per_pixel(format) * width); `depth` may be null (no depth buffer) or
     /// hold width * height floats, tightly packed, bottom row first.
     Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
                 float* depth);
@@ -45,8 +53,8 @@ public:
     float* depth() { return depth_; }  // null without a depth buffer
     const float* depth() const { return depth_; }
 
-    /// Copy of the color buffer as tightly packed RGBA8, TOP row first (the
-    /// order image files use).
+    /// Copy of the color buffer as tightly packed RGBA8 (converted from the
+    /// format), TOP row first (the order image files use).
     std::vector<std::uint8_t> read_rgba8_top_down() const;
 
 private:

@@ -1,7 +1,8 @@
 /// @file
 /// tessera: geometry handed to a draw.
 ///
-/// A Mesh is a view of caller-owned arrays (nothing is copied): the arrays must
+/// A Mesh is a view of caller-owned arrays (nothing is copied; MeshBuffer
+/// below owns copies): the arrays must
 /// stay alive and unchanged until the frame that draws them has finished
 /// (Device::finish() or the frame's fence has been waited on).
 #pragma once
@@ -10,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace tessera {
 
@@ -23,6 +25,40 @@ struct Mesh {
     std::size_t vertex_count = 0;
     const std::uint32_t* indices = nullptr;  ///< optional: missing means 0,1,2,...
     std::size_t index_count = 0;             ///< number of indices (when indices != nullptr)
+};
+
+/// A mesh that owns copies of its arrays (for callers that don't want to keep
+/// their own alive): fill the vectors, then draw `view()`. The MeshBuffer must
+/// outlive the frames that draw it, and must not change while they run.
+struct MeshBuffer {
+    Primitive primitive = Primitive::Triangles;
+    std::vector<glm::vec4> positions;
+    std::vector<glm::vec3> normals;  ///< empty, or one per position
+    std::vector<glm::vec4> colors;   ///< empty, or one per position
+    std::vector<std::uint32_t> indices;  ///< empty: vertices in order
+
+    /// Copies a borrowed mesh's arrays.
+    static MeshBuffer copy_of(const Mesh& m) {
+        MeshBuffer b;
+        b.primitive = m.primitive;
+        b.positions.assign(m.positions, m.positions + m.vertex_count);
+        if (m.normals) b.normals.assign(m.normals, m.normals + m.vertex_count);
+        if (m.colors) b.colors.assign(m.colors, m.colors + m.vertex_count);
+        if (m.indices) b.indices.assign(m.indices, m.indices + m.index_count);
+        return b;
+    }
+
+    Mesh view() const {
+        Mesh m;
+        m.primitive = primitive;
+        m.positions = positions.data();
+        m.normals = normals.empty() ? nullptr : normals.data();
+        m.colors = colors.empty() ? nullptr : colors.data();
+        m.vertex_count = positions.size();
+        m.indices = indices.empty() ? nullptr : indices.data();
+        m.index_count = indices.size();
+        return m;
+    }
 };
 
 }  // namespace tessera

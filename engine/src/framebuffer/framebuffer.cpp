@@ -1,3 +1,5 @@
+#include "framebuffer/pixel_formats.h"
+
 #include <tessera/error.h>
 #include <tessera/framebuffer.h>
 
@@ -16,12 +18,21 @@ void check_size(int width, int height) {
 }
 }  // namespace
 
-Framebuffer::Framebuffer(int width, int height, bool with_depth)
-    : width_(width), height_(height), format_(PixelFormat::RGBA8) {
+std::size_t bytes_per_pixel(PixelFormat format) {
+    switch (format) {
+        case PixelFormat::RGBA8:
+        case PixelFormat::BGRA8: return 4;
+        case PixelFormat::RGBA32F: return 16;
+    }
+    throw Error("framebuffer: unknown pixel format");
+}
+
+Framebuffer::Framebuffer(int width, int height, bool with_depth, PixelFormat format)
+    : width_(width), height_(height), format_(format) {
     check_size(width, height);
-    stride_ = static_cast<std::size_t>(width) * 4;
+    stride_ = static_cast<std::size_t>(width) * bytes_per_pixel(format);
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    owned_color_.reset(new std::uint8_t[pixels * 4]());
+    owned_color_.reset(new std::uint8_t[pixels * bytes_per_pixel(format)]());
     color_ = owned_color_.get();
     if (with_depth) {
         owned_depth_.reset(new float[pixels]);
@@ -36,16 +47,17 @@ Framebuffer::Framebuffer(int width, int height, PixelFormat format, void* color,
       color_(static_cast<std::uint8_t*>(color)), depth_(depth) {
     check_size(width, height);
     if (!color) throw Error("framebuffer: color memory is null");
-    if (stride_bytes < static_cast<std::size_t>(width) * 4)
-        throw Error("framebuffer: stride_bytes " + std::to_string(stride_bytes) + " is less than 4 * width (" +
-                    std::to_string(width * 4) + ")");
+    const std::size_t row_bytes = static_cast<std::size_t>(width) * bytes_per_pixel(format);
+    if (stride_bytes < row_bytes)
+        throw Error("framebuffer: stride_bytes " + std::to_string(stride_bytes) +
+                    " is less than width * bytes per pixel (" + std::to_string(row_bytes) + ")");
 }
 
 std::vector<std::uint8_t> Framebuffer::read_rgba8_top_down() const {
     const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
     std::vector<std::uint8_t> out(row_bytes * static_cast<std::size_t>(height_));
     for (int y = 0; y < height_; ++y)
-        std::memcpy(out.data() + static_cast<std::size_t>(height_ - 1 - y) * row_bytes, color_row(y), row_bytes);
+        detail::read_row_as_rgba8(*this, y, out.data() + static_cast<std::size_t>(height_ - 1 - y) * row_bytes);
     return out;
 }
 

@@ -1,5 +1,6 @@
 // The device: a frontend thread that takes submitted frames in order and
 // runs each through the pipeline on the worker arena (oneTBB).
+#include "framebuffer/pixel_formats.h"
 #include "frontend/frame_processor.h"
 #include "frontend/frame_validation.h"
 
@@ -15,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 namespace tessera {
 
@@ -79,6 +81,11 @@ struct Device::Impl {
     bool stopping = false;
     std::thread frontend;
 
+    // Targets in a format other than RGBA8 are drawn through an RGBA8 shadow
+    // (kept from frame to frame) and converted at the frame's end.
+    std::vector<std::uint8_t> shadow_color;
+    std::optional<Framebuffer> shadow;
+
     explicit Impl(const DeviceOptions& o)
         : level(resolve_level(o.simd)), tile_size(checked_tile_size(o.tile_size)),
           arena(o.arena), processor(level, tile_size) {
@@ -99,6 +106,17 @@ struct Device::Impl {
         frontend.join();
     }
 
+    Framebuffer& render_target(const Frame& frame, Framebuffer& target) {
+        if (target.format() == PixelFormat::RGBA8) return target;
+        const std::size_t w = static_cast<std::size_t>(target.width()), h = static_cast<std::size_t>(target.height());
+        if (shadow_color.size() < w * h * 4) shadow_color.resize(w * h * 4);
+        shadow.emplace(target.width(), target.height(), PixelFormat::RGBA8, shadow_color.data(), w * 4,
+                       target.depth());
+        if (!frame.clear)  // blending and uncovered pixels need the target's colors
+            for (int y = 0; y < target.height(); ++y) detail::read_row_as_rgba8(target, y, shadow->color_row(y));
+        return *shadow;
+    }
+
     void loop() {
         for (;;) {
             Job job;
@@ -113,7 +131,11 @@ struct Device::Impl {
             std::exception_ptr error;
             try {
                 FrameStats stats;
-                arena->execute([&] { processor.run(*job.frame, *job.target, stats); });
+                Framebuffer& target = render_target(*job.frame, *job.target);
+                arena->execute([&] { processor.run(*job.frame, target, stats); });
+                if (&target != job.target)
+                    for (int y = 0; y < target.height(); ++y)
+                        detail::write_row_from_rgba8(*job.target, y, target.color_row(y));
                 if (job.stats) *job.stats = stats;
             } catch (...) {
                 error = std::current_exception();
