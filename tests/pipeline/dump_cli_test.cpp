@@ -80,4 +80,47 @@ TEST(DumpCli, BadOptionsAreBadInput) {
     EXPECT_EQ(run("").exit_code, 2);
 }
 
+// A scene with one object; `object` is spliced in.
+std::string scene_with(const std::string& object) {
+    return R"({"format": "tessera-scene/1", "width": 32, "height": 32,
+  "camera": {"ortho": {"left": -1, "right": 1, "bottom": -1, "top": 1, "near": -1, "far": 1}},
+  "objects": [)" + object + "]}";
+}
+
+struct BadScene {
+    const char* name;
+    std::string text;
+    const char* expected;  // must appear in the message
+};
+
+TEST(DumpCli, EveryKindOfSceneErrorExitsWithTwoAndNamesTheProblem) {
+    const fs::path dir = temp_dir();
+    write_file(dir / "bad_face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+    const BadScene cases[] = {
+        {"malformed", R"({"format": "tessera-scene/1", "width": )", "malformed JSON"},
+        {"unknown_key", scene_with(R"({"mesh": {"cube": {}}, "colour": [1,1,1,1]})"), "objects[0]"},
+        {"duplicate_key", scene_with(R"({"mesh": {"cube": {}}, "lighting": true, "lighting": false})"), "objects[0].lighting"},
+        {"wrong_type", scene_with(R"({"mesh": {"cube": {"size": "big"}}})"), "objects[0].mesh.cube.size"},
+        {"out_of_range", scene_with(R"({"mesh": {"cube": {}}, "material": {"shininess": -1}})"), "objects[0].material.shininess"},
+        {"missing_mesh", scene_with(R"({"mesh": {"file": "no_such_mesh.obj"}})"), "no_such_mesh.obj"},
+        {"face_out_of_range", scene_with(R"({"mesh": {"file": "bad_face.obj"}})"), "bad_face.obj"},
+    };
+    for (const BadScene& c : cases) {
+        const fs::path scene = write_file(dir / (std::string(c.name) + ".json"), c.text);
+        const Result r = run(scene.string() + " -o " + (dir / "x.png").string());
+        EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.out;
+        EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.name << ": " << r.out;
+    }
+}
+
+TEST(DumpCli, NonFiniteCoordinatesAreDroppedAndCountedNotAnError) {
+    const fs::path dir = temp_dir();
+    write_file(dir / "nan.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv nan 1 0\nf 1 2 3\nf 1 3 4\n");
+    const fs::path scene = write_file(dir / "nan.json", scene_with(R"({"mesh": {"file": "nan.obj"}, "lighting": false})"));
+    const Result r = run(scene.string() + " --stats -o " + (dir / "nan.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_NE(r.out.find("\"triangles_dropped\": 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"triangles_drawn\": 1"), std::string::npos) << r.out;
+}
+
 }  // namespace
