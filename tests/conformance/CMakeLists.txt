@@ -10,11 +10,13 @@ find_package(nlohmann_json REQUIRED)
 # The oracle and the image metrics. They need only the public headers (the
 # Scene struct), not the engine or the loader, so the oracle's own tests
 # build and run before those exist.
-add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp image_compare.cpp)
+# The image metrics live in tests/reference (shared with the accuracy report).
+include(${PROJECT_SOURCE_DIR}/tests/reference/tessera_reference.cmake)
+add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp)
 target_include_directories(tessera_osmesa_oracle
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine/include
   PRIVATE ${TESSERA_GL_INCLUDE_DIR} ${TESSERA_OSMESA_INCLUDE_DIR})
-target_link_libraries(tessera_osmesa_oracle PUBLIC glm::glm TBB::tbb
+target_link_libraries(tessera_osmesa_oracle PUBLIC glm::glm TBB::tbb tessera_image_compare
   PRIVATE PkgConfig::OSMESA OpenImageIO::OpenImageIO)
 tessera_warnings(tessera_osmesa_oracle)
 

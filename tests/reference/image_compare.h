@@ -1,4 +1,4 @@
-// Image metrics of the conformance suite, between two RGBA8 images of the
+// Image metrics of the conformance suite and the accuracy report, between two RGBA8 images of the
 // same size (tightly packed, either row order as long as both agree).
 // Only RGB is compared: alpha is not part of the acceptance bar.
 #pragma once
@@ -26,6 +26,12 @@ struct ImageDiff {
 // Throws std::invalid_argument if the sizes disagree with width*height*4.
 ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
                         int height);
+
+// Same, over only the pixels whose byte in `mask` (width*height bytes, the
+// images' row order) is nonzero; `pixels` counts those. An empty selection
+// gives all-zero figures (and PSNR +infinity).
+ImageDiff compare_rgba8_masked(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
+                               int height, const std::vector<std::uint8_t>& mask);
 
 // Writes an RGBA8 image (top row first) as PNG (or any format OpenImageIO
 // knows by the extension). Throws std::runtime_error on failure.

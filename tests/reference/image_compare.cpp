@@ -34,13 +34,17 @@ std::string ImageDiff::summary() const {
     return buf;
 }
 
-ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
-                        int height) {
+ImageDiff compare_rgba8_masked(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
+                               int height, const std::vector<std::uint8_t>& mask) {
     check_sizes(a, b, width, height);
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (!mask.empty() && mask.size() != n)
+        throw std::invalid_argument("image compare: mask is not width*height bytes");
     ImageDiff d;
-    d.pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     double sum_sq = 0.0;
-    for (std::size_t p = 0; p < d.pixels; ++p) {
+    for (std::size_t p = 0; p < n; ++p) {
+        if (!mask.empty() && mask[p] == 0) continue;
+        ++d.pixels;
         int worst = 0;
         for (std::size_t c = 0; c < 3; ++c) {
             const int e = channel_diff(a, b, p * 4 + c);
@@ -51,9 +55,14 @@ ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<st
         if (worst > 1) ++d.over_1;
         if (worst > 8) ++d.over_8;
     }
-    d.rmse = std::sqrt(sum_sq / (3.0 * double(d.pixels)));
+    d.rmse = d.pixels ? std::sqrt(sum_sq / (3.0 * double(d.pixels))) : 0.0;
     d.psnr = d.rmse == 0.0 ? std::numeric_limits<double>::infinity() : 20.0 * std::log10(255.0 / d.rmse);
     return d;
+}
+
+ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
+                        int height) {
+    return compare_rgba8_masked(a, b, width, height, {});  // an empty mask selects every pixel
 }
 
 void write_rgba8(const std::filesystem::path& file, const std::vector<std::uint8_t>& rgba, int width,
