@@ -60,7 +60,7 @@ TEST(FloatLane, ScalarMinMaxFollowMinpsForNaN) {
 }
 
 TEST(NativeLanes, MatchTheCompileFlags) {
-    EXPECT_EQ(native::width, TESSERA_SIMD_HAS_AVX2 ? 8 : TESSERA_SIMD_HAS_SSE4 ? 4 : 1);
+    EXPECT_EQ(native::width, TESSERA_SIMD_HAS_AVX512 ? 16 : TESSERA_SIMD_HAS_AVX2 ? 8 : TESSERA_SIMD_HAS_SSE4 ? 4 : 1);
     EXPECT_EQ(native::vfloat::width, native::width);
     EXPECT_EQ(lanes<1>::vfloat::width, 1);
 }

@@ -1,4 +1,4 @@
-// The three compiled copies of the SIMD test kernels, for parameterized tests.
+// The four compiled copies of the SIMD test kernels, for parameterized tests.
 #pragma once
 
 #include "simd_test_kernels.h"
@@ -12,7 +12,7 @@ namespace tessera::simd_test {
 
 struct IsaCopy {
     const char* name;
-    int level;  // TESSERA_ISA_LEVEL: 1 scalar, 2 SSE4.1, 3 AVX2
+    int level;  // TESSERA_ISA_LEVEL: 1 scalar, 2 SSE4.1, 3 AVX2, 4 AVX-512
     int (*lane_width)();
     bool (*fused_fma)();
     void (*run_ops)(const OpInputs&, OpOutputs&);
@@ -27,10 +27,15 @@ inline const IsaCopy kIsaCopies[] = {
      isa_sse4::run_math},
     {"avx2", 3, isa_avx2::lane_width, isa_avx2::fused_fma, isa_avx2::run_ops, isa_avx2::run_memory,
      isa_avx2::run_math},
+    {"avx512", 4, isa_avx512::lane_width, isa_avx512::fused_fma, isa_avx512::run_ops, isa_avx512::run_memory,
+     isa_avx512::run_math},
 };
 
 inline bool cpu_runs(const IsaCopy& isa) {
     __builtin_cpu_init();
+    if (isa.level >= 4)
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
     if (isa.level >= 3) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     if (isa.level == 2) return __builtin_cpu_supports("sse4.1");
     return true;

@@ -157,8 +157,8 @@ TEST_P(SimdMath, SpecialValues) {
         const float want = k - 149 <= 127 ? std::ldexp(1.0f, k - 149) : INFINITY;
         EXPECT_EQ(p.exp2_x[k], want) << "exp2(" << k - 149 << ")";
     }
-    MathRun q(280);
-    for (int k = 0; k < 280; ++k) q.x[k] = std::ldexp(1.0f, k - 149), q.y[k] = 1.0f;
+    MathRun q(288);  // a multiple of every width (16)
+    for (int k = 0; k < 288; ++k) q.x[k] = std::ldexp(1.0f, k - 149), q.y[k] = 1.0f;
     q.run(isa);
     for (int k = 0; k < 277; ++k) EXPECT_EQ(q.log2_x[k], float(k - 149)) << "log2(2^" << k - 149 << ")";
 }

@@ -1,6 +1,6 @@
 // Every lane operation of every width against plain scalar C++, bit for bit
 // (NaN matches any NaN): the arithmetic is the same IEEE operation, except
-// fma, which is fused exactly when the copy's target has FMA (AVX2).
+// fma, which is fused exactly when the copy's target has FMA (AVX2, AVX-512).
 #include "simd_isa_list.h"
 
 #include <gtest/gtest.h>
@@ -58,8 +58,8 @@ class SimdOps : public testing::TestWithParam<IsaCopy> {};
 TEST_P(SimdOps, WidthIsTheIsaLevelsWidth) {
     const IsaCopy& isa = GetParam();
     TESSERA_SKIP_UNLESS_CPU_RUNS(isa);
-    EXPECT_EQ(isa.lane_width(), isa.level == 3 ? 8 : isa.level == 2 ? 4 : 1);
-    EXPECT_EQ(isa.fused_fma(), isa.level == 3);
+    EXPECT_EQ(isa.lane_width(), isa.level == 4 ? 16 : isa.level == 3 ? 8 : isa.level == 2 ? 4 : 1);
+    EXPECT_EQ(isa.fused_fma(), isa.level >= 3);
 }
 
 TEST_P(SimdOps, EveryOperationMatchesScalarBitForBit) {

@@ -8,7 +8,8 @@
 
 namespace tessera::simd_test {
 
-inline constexpr int kCount = 64;  // elements per input array: a multiple of every width
+inline constexpr int kCount = 64;     // elements per input array: a multiple of every width
+inline constexpr int kMaxWidth = 16;  // the widest lanes (AVX-512)
 
 enum FloatOp { kAdd, kSub, kMul, kDiv, kNeg, kFma, kMin, kMax, kAbs, kSqrt, kRsqrt, kRcp, kFloor,
                kSelectLt, kIntToFloat, kIntAsFloat, kFloatOpCount };
@@ -37,8 +38,8 @@ struct MemoryOutputs {
     float aos4[4][kCount];   // load_aos4 of kCount records of 4 floats
     float aos3[3][kCount];   // load_aos3 of kCount records of 3 floats
     float soa[kCount];       // load_soa(base, stride 5, component 2), per vector
-    float first[9][kCount];  // [n]: load_first(p, n) of the first vector, stored whole
-    float stored[9][kCount]; // [n]: store_first(dst, vector of p, n) into a buffer of -1
+    float first[kMaxWidth + 1][kCount];   // [n]: load_first(p, n) of the first vector, stored whole
+    float stored[kMaxWidth + 1][kCount];  // [n]: store_first(dst, vector of p, n) into a buffer of -1
     float aligned[kCount];   // load then store, aligned
 };
 
@@ -64,6 +65,7 @@ struct MathArrays {
 TESSERA_SIMD_TEST_DECLARE(isa_scalar)
 TESSERA_SIMD_TEST_DECLARE(isa_sse4)
 TESSERA_SIMD_TEST_DECLARE(isa_avx2)
+TESSERA_SIMD_TEST_DECLARE(isa_avx512)
 #undef TESSERA_SIMD_TEST_DECLARE
 
 }  // namespace tessera::simd_test

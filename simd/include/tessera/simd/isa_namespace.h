@@ -43,6 +43,13 @@
 #else
 #define TESSERA_SIMD_HAS_AVX2 0
 #endif
+// The isa_avx512 copy's set (cmake/TesseraIsa.cmake): F, VL, BW, DQ on top of AVX2+FMA.
+#if TESSERA_SIMD_HAS_AVX2 && defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && \
+    defined(__AVX512DQ__)
+#define TESSERA_SIMD_HAS_AVX512 1
+#else
+#define TESSERA_SIMD_HAS_AVX512 0
+#endif
 // fma() is a single-rounding fused multiply-add exactly when the target has
 // FMA; elsewhere it is a*b+c with two roundings (results differ by rounding).
 #if defined(__FMA__)

@@ -1,5 +1,5 @@
 // Transcendental functions on lanes: log2, exp2, pow (OpenGL's convention
-// 0^0 = 1), written once over the float lane type (vfloat1/4/8); vdouble1
+// 0^0 = 1), written once over the float lane type (vfloat1/4/8/16); vdouble1
 // uses the C library in double, for reference pipelines.
 //
 // Measured accuracy (2e6 random vectors per width against double libm; ulp

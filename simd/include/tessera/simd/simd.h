@@ -4,6 +4,8 @@
 //   width 1: vfloat1, vint1, vmask1 (and vdouble1 for reference pipelines)
 //   width 4: vfloat4, vint4, vmask4   (SSE4.1, TESSERA_SIMD_HAS_SSE4)
 //   width 8: vfloat8, vint8, vmask8   (AVX2+FMA, TESSERA_SIMD_HAS_AVX2)
+//   width 16: vfloat16, vint16, vmask16 (AVX-512 F/VL/BW/DQ, TESSERA_SIMD_HAS_AVX512;
+//             vmask16 is a mask register, __mmask16)
 //
 // Every lane type has the same operations: arithmetic operators, fma, min,
 // max, abs, sqrt, rsqrt, rcp, floor, conversions (round_to_int ties to
@@ -22,6 +24,7 @@
 #include "tessera/simd/scalar.h"
 #include "tessera/simd/sse4.h"
 #include "tessera/simd/avx2.h"
+#include "tessera/simd/avx512.h"
 #include "tessera/simd/math.h"
 
 namespace tessera::simd {
@@ -55,9 +58,20 @@ struct lanes<8> {
     using vmask = vmask8;
 };
 #endif
+#if TESSERA_SIMD_HAS_AVX512
+template <>
+struct lanes<16> {
+    static constexpr int width = 16;
+    using vfloat = vfloat16;
+    using vint = vint16;
+    using vmask = vmask16;
+};
+#endif
 
 // The widest lanes the compile flags allow.
-#if TESSERA_SIMD_HAS_AVX2
+#if TESSERA_SIMD_HAS_AVX512
+using native = lanes<16>;
+#elif TESSERA_SIMD_HAS_AVX2
 using native = lanes<8>;
 #elif TESSERA_SIMD_HAS_SSE4
 using native = lanes<4>;
