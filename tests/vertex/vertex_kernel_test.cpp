@@ -16,9 +16,11 @@ namespace {
 // with shininess/spot exponents up to 128 amplifying a few ulps of n.h.
 constexpr double kColorTolerance = 2e-5;             // absolute, colors in [0, 1] (measured 7.7e-6)
 constexpr double kPositionRelTolerance = 3e-7;       // relative to the size of the terms (measured 6.8e-8)
-// Between copies: AVX2 fuses multiply-adds, SSE4 and scalar do not.
-constexpr double kAvx2VsSse4ColorTolerance = 1.5e-5;  // absolute (measured 7.5e-6)
-constexpr double kAvx2VsSse4PositionRelTolerance = 3e-7;  // (measured 6.6e-8)
+// Between copies: AVX2 and AVX-512 fuse the lighting's multiply-adds, SSE4
+// and scalar do not (positions are never fused: bit-identical everywhere).
+constexpr double kFusedVsSse4ColorTolerance = 1.5e-5;  // absolute (measured 7.5e-6)
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
 
 struct MaxErrors {
     double color = 0, position = 0;
@@ -104,13 +106,41 @@ TEST_P(VertexKernels, ShadeOnlyTheirRangeAndNeverReadPastTheInputs) {
 
 INSTANTIATE_TEST_SUITE_P(Isa, VertexKernels, testing::ValuesIn(kKernelCopies), kernel_name);
 
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+// Positions decide which triangle owns a pixel, so clip coordinates and
+// clip distances must not depend on the instruction set (pipeline.md 7):
+// every copy computes them with the same unfused operations.
+TEST(VertexKernelsAgree, ClipCoordinatesAndClipDistancesAreBitIdenticalOnEveryIsa) {
+    int draws = 0;
+    for (unsigned seed = 5000; seed < 6500; ++seed) {
+        Random r(seed);
+        DrawState s = random_state(r);
+        if (r.coin(0.3)) s.lighting = false;
+        const Mesh m = random_mesh(r, 1 + std::size_t(r.below(70)), r.coin(0.9), r.coin(0.5));
+        const OutputBuffers want = shade(kKernelCopies[0], s, m);
+        for (const KernelCopy& k : kKernelCopies) {
+            if (k.level == 1 || !cpu_runs(k)) continue;
+            const OutputBuffers got = shade(k, s, m);
+            for (std::size_t i = 0; i < m.positions.size(); ++i) {
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_TRUE(same_bits(got.out.clip[c][i], want.out.clip[c][i]))
+                        << k.name << " seed " << seed << " vertex " << i << " clip[" << c << "]: " << got.out.clip[c][i]
+                        << " vs scalar " << want.out.clip[c][i];
+                for (int p = 0; p < s.clip_plane_count; ++p)
+                    ASSERT_TRUE(same_bits(got.out.clip_dist[p][i], want.out.clip_dist[p][i]))
+                        << k.name << " seed " << seed << " vertex " << i << " clip_dist[" << p << "]";
+            }
+        }
+        ++draws;
+    }
+    std::printf("clip xyzw and clip distances bit-identical on every ISA for %d random draws\n", draws);
+}
 
-TEST(VertexKernelsAgree, ScalarAndSse4AreBitIdenticalAvx2IsClose) {
-    const KernelCopy &scalar = kKernelCopies[0], &sse4 = kKernelCopies[1], &avx2 = kKernelCopies[2];
+// Colors: scalar and SSE4 (no FMA) agree bit for bit; AVX2 and AVX-512 fuse
+// the lighting's multiply-adds and stay close.
+TEST(VertexKernelsAgree, ScalarAndSse4ColorsAreBitIdenticalFusedCopiesAreClose) {
+    const KernelCopy &scalar = kKernelCopies[0], &sse4 = kKernelCopies[1];
     if (!cpu_runs(sse4)) GTEST_SKIP() << "no SSE4.1";
-    const bool have_avx2 = cpu_runs(avx2);
-    double worst_color = 0, worst_position = 0;
+    double worst_color[5] = {};
     for (unsigned seed = 1000; seed < 1300; ++seed) {
         Random r(seed);
         const DrawState s = random_state(r);
@@ -121,33 +151,29 @@ TEST(VertexKernelsAgree, ScalarAndSse4AreBitIdenticalAvx2IsClose) {
                 ASSERT_TRUE(same_bits(a.arrays[arr][i], b.arrays[arr][i]))
                     << "seed " << seed << " array " << arr << " vertex " << i << ": " << a.arrays[arr][i] << " vs "
                     << b.arrays[arr][i];
-        if (!have_avx2) continue;
-        const OutputBuffers c = shade(avx2, s, m);
-        for (std::size_t i = 0; i < m.positions.size(); ++i) {
-            const ReferenceVertex ref = reference_vertex(s, m.positions[i], m.normal(i), m.color(i));
-            const glm::dvec4 eye = glm::dmat4(s.view) * glm::dmat4(s.model) * glm::dvec4(m.positions[i]);
-            const double scale = glm::length(eye) * 4.0;
-            for (int q = 0; q < 4; ++q) {
-                const double e = position_error(c.out.clip[q][i], b.out.clip[q][i], scale);
-                worst_position = std::max(worst_position, e);
-                ASSERT_LE(e, kAvx2VsSse4PositionRelTolerance) << "seed " << seed << " vertex " << i;
-            }
-            if (ref.near_discontinuity) continue;
-            for (std::size_t arr = 4; arr < (s.lighting && s.light_model.two_sided ? 12u : 8u); ++arr) {
-                const double e = std::fabs(double(c.arrays[arr][i]) - double(b.arrays[arr][i]));
-                worst_color = std::max(worst_color, e);
-                ASSERT_LE(e, kAvx2VsSse4ColorTolerance) << "seed " << seed << " array " << arr << " vertex " << i;
+        for (const KernelCopy& k : kKernelCopies) {
+            if (k.level < 3 || !cpu_runs(k)) continue;
+            const OutputBuffers c = shade(k, s, m);
+            for (std::size_t i = 0; i < m.positions.size(); ++i) {
+                if (reference_vertex(s, m.positions[i], m.normal(i), m.color(i)).near_discontinuity) continue;
+                for (std::size_t arr = 4; arr < (s.lighting && s.light_model.two_sided ? 12u : 8u); ++arr) {
+                    const double e = std::fabs(double(c.arrays[arr][i]) - double(b.arrays[arr][i]));
+                    worst_color[k.level] = std::max(worst_color[k.level], e);
+                    ASSERT_LE(e, kFusedVsSse4ColorTolerance) << k.name << " seed " << seed << " array " << arr
+                                                             << " vertex " << i;
+                }
             }
         }
     }
-    std::printf("avx2 vs sse4: max color difference %.2e, max position difference %.2e (relative)\n", worst_color,
-                worst_position);
+    std::printf("vs sse4: max color difference avx2 %.2e, avx512 %.2e (1/255 = 3.9e-3)\n", worst_color[3],
+                worst_color[4]);
 }
 
 TEST(VertexKernelsDispatch, EachLevelGetsItsCopy) {
     EXPECT_EQ(detail::vertex_kernels_for(SimdLevel::Scalar).shade_vertices, &detail::isa_scalar::shade_vertices);
     EXPECT_EQ(detail::vertex_kernels_for(SimdLevel::SSE4).shade_vertices, &detail::isa_sse4::shade_vertices);
     EXPECT_EQ(detail::vertex_kernels_for(SimdLevel::AVX2).shade_vertices, &detail::isa_avx2::shade_vertices);
+    EXPECT_EQ(detail::vertex_kernels_for(SimdLevel::AVX512).shade_vertices, &detail::isa_avx512::shade_vertices);
 }
 
 }  // namespace

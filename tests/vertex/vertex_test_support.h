@@ -1,4 +1,4 @@
-// Shared by the vertex-stage tests: the three kernel copies, output buffers
+// Shared by the vertex-stage tests: the four kernel copies, output buffers
 // with a guard zone, and random draw states.
 #pragma once
 
@@ -24,16 +24,20 @@ using detail::VertexUniforms;
 
 struct KernelCopy {
     const char* name;
-    int level;  // 1 scalar, 2 SSE4.1, 3 AVX2
+    int level;  // 1 scalar, 2 SSE4.1, 3 AVX2, 4 AVX-512
     detail::ShadeVerticesFn shade;
 };
 inline const KernelCopy kKernelCopies[] = {
     {"scalar", 1, &detail::isa_scalar::shade_vertices},
     {"sse4", 2, &detail::isa_sse4::shade_vertices},
     {"avx2", 3, &detail::isa_avx2::shade_vertices},
+    {"avx512", 4, &detail::isa_avx512::shade_vertices},
 };
 inline bool cpu_runs(const KernelCopy& k) {
     __builtin_cpu_init();
+    if (k.level >= 4)
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
     if (k.level >= 3) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     if (k.level == 2) return __builtin_cpu_supports("sse4.1");
     return true;

@@ -67,13 +67,33 @@ inline Vec3<V> normalize_or_zero(const Vec3<V>& v) {
     return v * s;
 }
 
-// Column-major 4x4 (glm layout: m[4 * column + row]) times (x, y, z, w).
+// Positions: a * b + c as a multiply, then an add, never fused. Every ISA
+// copy computes the same two roundings (-ffp-contract=off keeps the compiler
+// from fusing the pair), so clip coordinates and clip distances are bit-
+// identical between scalar, SSE4, AVX2 and AVX-512: an ulp moves a snapped
+// vertex and flips pixel ownership (pipeline.md section 7). Only positions
+// need this; colors keep fma (their differences stay far below 1/255).
+template <class V>
+inline V mul_add_unfused(V a, V b, V c) {
+    const V product = a * b;
+    return product + c;
+}
+
+// Column-major 4x4 (glm layout: m[4 * column + row]) times (x, y, z, w), in
+// the fixed order ((m0 x + m1 y) + m2 z) + m3 w, unfused (see above).
 template <class V>
 inline Vec4<V> transform4(const float* m, const Vec4<V>& p) {
     auto row = [&](int r) {
-        return fma(V(m[r]), p.x, fma(V(m[4 + r]), p.y, fma(V(m[8 + r]), p.z, V(m[12 + r]) * p.w)));
+        const V xy = mul_add_unfused(V(m[4 + r]), p.y, V(m[r]) * p.x);
+        return mul_add_unfused(V(m[12 + r]), p.w, mul_add_unfused(V(m[8 + r]), p.z, xy));
     };
     return {row(0), row(1), row(2), row(3)};
+}
+// Plane . point, unfused in the same order as transform4: a user clip distance.
+template <class V>
+inline V plane_distance(const glm::vec4& plane, const Vec4<V>& p) {
+    const V xy = mul_add_unfused(V(plane.y), p.y, V(plane.x) * p.x);
+    return mul_add_unfused(V(plane.w), p.w, mul_add_unfused(V(plane.z), p.z, xy));
 }
 // Column-major 3x3 times (x, y, z).
 template <class V>

@@ -57,11 +57,18 @@ inline Vec4<V> unlit_color(const Vec4<V>& color) {
     return {clamp01(color.x), clamp01(color.y), clamp01(color.z), clamp01(color.w)};
 }
 
-// Lights V::width vertices: P their eye positions (divided by w), n their
-// eye normals (from eye_normal), color their vertex colors (or the current
-// color; used by color_material). Writes front, and back when two-sided
-// (u.two_sided and F has kFeatureTwoSided); clamped to [0,1].
-template <unsigned F, class V>
+// Whether variant F reads the eye position P (otherwise the caller may skip it).
+constexpr bool needs_eye_position(unsigned features) {
+    return compiled(features, kFeaturePointLights) || compiled(features, kFeatureLocalViewer);
+}
+
+// Lights V::width vertices: P their eye positions (divided by w; unused
+// unless needs_eye_position(F)), n their eye normals (from eye_normal),
+// color their vertex colors (or the current color; used by color_material).
+// Writes front, and back when two-sided (u.two_sided and F has
+// kFeatureTwoSided); clamped to [0,1]. MaxLights bounds u.light_count at
+// compile time (a variant for one light has no loop).
+template <unsigned F, int MaxLights = kMaxLights, class V>
 inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3<V>& n, const Vec4<V>& color,
                            Vec4<V>& front, Vec4<V>& back) {
     const bool color_material = compiled(F, kFeatureColorMaterial) && u.color_material;
@@ -87,7 +94,8 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
     Vec3<V> view{zero, zero, V(1.0f)};
     if (local_viewer) view = normalize_or_zero(-P);
 
-    for (int i = 0; i < u.light_count; ++i) {
+    const int light_count = u.light_count < MaxLights ? u.light_count : MaxLights;
+    for (int i = 0; i < light_count; ++i) {
         const LightUniforms& L = u.lights[i];
         const bool positional = compiled(F, kFeaturePointLights) && !L.directional;
         const bool spot = compiled(F, kFeatureSpot) && L.spot;

@@ -1,12 +1,15 @@
-// The vertex-stage kernel, compiled once per instruction set (V::width = 8
-// on AVX2, 4 on SSE4.1, 1 scalar): AoS attributes in, SoA ShadedVertices out.
+// The vertex-stage kernel, compiled once per instruction set (V::width = 16
+// on AVX-512, 8 on AVX2, 4 on SSE4.1, 1 scalar): AoS attributes in, SoA
+// ShadedVertices out, through the variant of vertex_variants.h that the
+// draw's state selects.
 //
-// ODR safety: this file is compiled three times with different -m flags, so
+// ODR safety: this file is compiled four times with different -m flags, so
 // it calls no inline function that lives outside an ISA namespace (no STL,
 // no glm functions: glm data is read through members and float pointers)
 // and allocates nothing.
 #include "vertex/lighting.h"
 #include "vertex/vertex_kernels.h"
+#include "vertex/vertex_variants.h"
 
 #include <tessera/simd/isa_lanes.h>
 
@@ -18,7 +21,7 @@ constexpr int N = V::width;
 
 // V::width consecutive vertices: positions p[4N], normals nrm[3N] (or null:
 // (0,0,1)), colors col[4N] (or null: the current color); outputs at index i.
-template <unsigned F>
+template <unsigned F, int MaxLights>
 void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, const float* col, std::size_t i,
                  ShadedVertices& out) {
     Vec4<V> obj;
@@ -32,8 +35,8 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
     const bool lit = compiled(F, kFeatureLighting) && u.lighting;
     const int planes = compiled(F, kFeatureClipPlanes) ? u.clip_plane_count : 0;
     Vec4<V> eye{};
-    if (lit || planes > 0) eye = transform4(floats(u.modelview), obj);
-    for (int j = 0; j < planes; ++j) storeu(out.clip_dist[j] + i, dot(splat<V>(u.eye_clip_planes[j]), eye));
+    if ((lit && needs_eye_position(F)) || planes > 0) eye = transform4(floats(u.modelview), obj);
+    for (int j = 0; j < planes; ++j) storeu(out.clip_dist[j] + i, plane_distance(u.eye_clip_planes[j], eye));
 
     Vec4<V> color;
     if (col) load_aos4(col, color.x, color.y, color.z, color.w);
@@ -45,9 +48,12 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
         if (nrm) load_aos3(nrm, n_object.x, n_object.y, n_object.z);
         else n_object = {V(0.0f), V(0.0f), V(1.0f)};
         const Vec3<V> n = eye_normal<F>(u, n_object);
-        const V inv_w = rcp(eye.w);  // lighting uses P / w (pipeline.md section 1)
-        const Vec3<V> P{eye.x * inv_w, eye.y * inv_w, eye.z * inv_w};
-        light_vertices<F>(u, P, n, color, front, back);
+        Vec3<V> P{};
+        if constexpr (needs_eye_position(F)) {
+            const V inv_w = rcp(eye.w);  // lighting uses P / w (pipeline.md section 1)
+            P = {eye.x * inv_w, eye.y * inv_w, eye.z * inv_w};
+        }
+        light_vertices<F, MaxLights>(u, P, n, color, front, back);
         if (compiled(F, kFeatureTwoSided) && u.two_sided && out.back[0]) {
             storeu(out.back[0] + i, back.x);
             storeu(out.back[1] + i, back.y);
@@ -63,7 +69,7 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
     storeu(out.front[3] + i, front.w);
 }
 
-template <unsigned F>
+template <unsigned F, int MaxLights>
 void shade_range(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
                  ShadedVertices& out) {
     const float* positions = reinterpret_cast<const float*>(in.positions);
@@ -72,7 +78,7 @@ void shade_range(const VertexUniforms& u, const VertexInput& in, std::size_t fir
     const std::size_t end = first + count;
     std::size_t i = first;
     for (; i + N <= end; i += N)
-        shade_batch<F>(u, positions + 4 * i, normals ? normals + 3 * i : nullptr, colors ? colors + 4 * i : nullptr,
+        shade_batch<F, MaxLights>(u, positions + 4 * i, normals ? normals + 3 * i : nullptr, colors ? colors + 4 * i : nullptr,
                        i, out);
     if (i == end) return;
 
@@ -87,26 +93,26 @@ void shade_range(const VertexUniforms& u, const VertexInput& in, std::size_t fir
         for (int c = 0; c < 3; ++c) tail_n[3 * k + c] = real && normals ? normals[3 * (i + k) + c] : (c == 2 ? 1.0f : 0.0f);
         for (int c = 0; c < 4; ++c) tail_c[4 * k + c] = real && colors ? colors[4 * (i + k) + c] : 1.0f;
     }
-    shade_batch<F>(u, tail_p, normals ? tail_n : nullptr, colors ? tail_c : nullptr, i, out);
+    shade_batch<F, MaxLights>(u, tail_p, normals ? tail_n : nullptr, colors ? tail_c : nullptr, i, out);
 }
 
-// Variants: the first whose feature set covers the draw's runs it.
-constexpr unsigned kUnlit = kFeatureClipPlanes;
-constexpr unsigned kDirectionalDiffuse = kFeatureLighting | kFeatureClipPlanes;
-constexpr unsigned kDirectionalSpecular = kFeatureLighting | kFeatureSpecular | kFeatureClipPlanes;
-
-constexpr bool covers(unsigned variant, unsigned needed) { return (needed & ~variant) == 0; }
+// kVertexVariants[I] compiled for this instruction set.
+template <int I>
+void shade_variant(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
+                   ShadedVertices& out) {
+    shade_range<kVertexVariants[I].features, kVertexVariants[I].max_lights>(u, in, first, count, out);
+}
+constexpr ShadeVerticesFn kShadeVariants[] = {&shade_variant<0>, &shade_variant<1>, &shade_variant<2>,
+                                              &shade_variant<3>, &shade_variant<4>, &shade_variant<5>};
+static_assert(sizeof(kShadeVariants) / sizeof(kShadeVariants[0]) == kVertexVariantCount,
+              "one entry per kVertexVariants entry");
 
 }  // namespace
 
 void shade_vertices(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
                     ShadedVertices& out) {
     if (count == 0) return;
-    const unsigned needed = u.features;
-    if (covers(kUnlit, needed)) return shade_range<kUnlit>(u, in, first, count, out);
-    if (covers(kDirectionalDiffuse, needed)) return shade_range<kDirectionalDiffuse>(u, in, first, count, out);
-    if (covers(kDirectionalSpecular, needed)) return shade_range<kDirectionalSpecular>(u, in, first, count, out);
-    shade_range<kFeaturesGeneric>(u, in, first, count, out);
+    kShadeVariants[vertex_variant_index(u)](u, in, first, count, out);
 }
 
 }  // namespace tessera::detail::TESSERA_ISA_NS

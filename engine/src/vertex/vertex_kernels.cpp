@@ -1,5 +1,8 @@
-// Dispatch of the vertex-stage kernels: one copy per instruction set.
+// Dispatch of the vertex-stage kernels: one copy per instruction set, and
+// the choice of variant (vertex_variants.h) that every copy makes the same.
 #include "vertex/vertex_kernels.h"
+
+#include "vertex/vertex_variants.h"
 
 namespace tessera::detail {
 
@@ -13,5 +16,16 @@ VertexKernels vertex_kernels_for(SimdLevel level) {
     }
     return {&isa_scalar::shade_vertices};
 }
+
+int vertex_variant_index(const VertexUniforms& u) {
+    if (u.force_generic) return kGenericVertexVariant;
+    for (int i = 0; i < kVertexVariantCount; ++i) {
+        const VertexVariant& v = kVertexVariants[i];
+        if ((u.features & ~v.features) == 0 && u.light_count <= v.max_lights) return i;
+    }
+    return kGenericVertexVariant;
+}
+
+const char* vertex_kernel_name(const VertexUniforms& u) { return kVertexVariants[vertex_variant_index(u)].name; }
 
 }  // namespace tessera::detail

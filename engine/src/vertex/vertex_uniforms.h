@@ -54,6 +54,9 @@ struct LightUniforms {
 // Immutable once made; shared by every thread that shades the draw.
 struct VertexUniforms {
     unsigned features = kFeaturesGeneric;  // VertexFeature bits this draw needs
+    // Shade with the generic variant whatever the features (DeviceOptions::
+    // generic_kernels, set by the frontend): for A/B tests and benchmarks.
+    bool force_generic = false;
     glm::mat4 modelview;     // V * M
     glm::mat4 mvp;           // P * V * M
     glm::mat3 normal_matrix; // inverse transpose of the upper 3x3 of V * M (its
