@@ -12,8 +12,9 @@
 //
 // Never NaN or inf for finite inputs: zero and tiny vectors normalize to
 // zero, attenuation denominators are clamped to >= FLT_MIN, pow results
-// above FLT_MAX saturate (so 0 * pow stays 0), and each step of a light's
-// contribution is clamped to +-FLT_MAX (so sums never meet inf - inf).
+// above FLT_MAX saturate (so 0 * pow stays 0) and below 2^-64 are 0
+// (lighting_pow), and each step of a light's contribution is clamped to
+// +-FLT_MAX (so sums never meet inf - inf).
 // Non-finite inputs propagate (or give 0); nothing traps.
 #pragma once
 
@@ -55,6 +56,21 @@ inline V clamp01(V x) {
 template <class V>
 inline Vec4<V> unlit_color(const Vec4<V>& color) {
     return {clamp01(color.x), clamp01(color.y), clamp01(color.z), clamp01(color.w)};
+}
+
+// x^y (x >= 0, y >= 0) for the specular and spot factors: math.h's pow,
+// except that results below 2^-64 are 0. Such factors are invisible (colors
+// are in [0,1], in steps of 1/255) but would make exp2 and every product
+// after it work on subnormal floats, which x86 cores handle with a slow
+// assist per operation (3 point lights with specular ran at half speed:
+// most n.h are near 0 or negative). NaN still propagates (max returns its
+// second operand for NaN).
+template <class V>
+inline V lighting_pow(V x, V y) {
+    constexpr float kLog2Min = -64.0f;
+    const V t = y * log2(x);  // x = 0: -inf (or NaN for y = 0, replaced below)
+    const V r = select(cmp_lt(t, V(kLog2Min)), V(0.0f), exp2(max(V(kLog2Min), t)));
+    return select(cmp_eq(y, V(0.0f)), V(1.0f), r);  // 0^0 = 1
 }
 
 // Whether variant F reads the eye position P (otherwise the caller may skip it).
@@ -120,7 +136,7 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
         }
         if (spot) {
             const V cos_angle = -dot(l, Vec3<V>{V(L.spot_direction.x), V(L.spot_direction.y), V(L.spot_direction.z)});
-            const V s = select(cmp_ge(cos_angle, V(L.spot_cos_cutoff)), pow(max(cos_angle, zero), V(L.spot_exponent)), zero);
+            const V s = select(cmp_ge(cos_angle, V(L.spot_cos_cutoff)), lighting_pow(max(cos_angle, zero), V(L.spot_exponent)), zero);
             att_spot = scaled ? att_spot * s : s;
             scaled = true;
         }
@@ -133,9 +149,9 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
             else h = {V(L.half_vector.x), V(L.half_vector.y), V(L.half_vector.z)};
             const V n_dot_h = dot(n, h);
             constexpr float kMax = FLT_MAX;
-            spec_front = select(cmp_gt(n_dot_l, zero), min(V(kMax), pow(max(n_dot_h, zero), V(u.front.shininess))), zero);
+            spec_front = select(cmp_gt(n_dot_l, zero), min(V(kMax), lighting_pow(max(n_dot_h, zero), V(u.front.shininess))), zero);
             if (two_sided)
-                spec_back = select(cmp_lt(n_dot_l, zero), min(V(kMax), pow(max(-n_dot_h, zero), V(u.back.shininess))), zero);
+                spec_back = select(cmp_lt(n_dot_l, zero), min(V(kMax), lighting_pow(max(-n_dot_h, zero), V(u.back.shininess))), zero);
         }
 
         // One side: acc += att*spot * (ambient + diffuse * max(+-n.l, 0) + specular * f * pow).
