@@ -1,3 +1,4 @@
 add_subdirectory(common)
 add_subdirectory(dump)
 add_subdirectory(examples)
+add_subdirectory(report)
