@@ -1,0 +1,204 @@
+// tessera side by side with Mesa's llvmpipe (through OSMesa) on the standard
+// scenes, with the same thread count, in the same run.
+//
+//   tessera_bench_vs_llvmpipe [--threads=N | --thread-list=1,2] [benchmark flags]
+//
+// Mesa reads LP_NUM_THREADS once per process, so one process measures one
+// thread count: with --threads=N this process does; otherwise (default
+// --thread-list=1,2) it re-executes itself once per count, passing every
+// other flag on (a --benchmark_out=FILE becomes FILE.threadsN per child).
+//
+// Benchmarks: vs_llvmpipe/<scene>/<tessera|llvmpipe>/threads:N, one frame
+// per iteration: tessera submit + wait; llvmpipe clear, draws from vertex
+// buffer objects uploaded before the timed loop, glFinish. Scene loading,
+// upload and one warm-up frame are outside the timed loop. The llvmpipe
+// benchmark's counter diff_over_8 is the fraction of pixels whose RGB differs
+// from tessera's by more than 8/255 (a check that both drew the same scene).
+// At the end a table gives both frame times and the ratio llvmpipe/tessera.
+#include "bench_common.h"
+#include "gl_player.h"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace tessera;
+
+int g_threads = 1;
+
+// Both renderers of one scene, made on first use and kept for the process.
+struct Renderers {
+    const scene::Scene* scene = nullptr;
+    Frame frame;
+    std::unique_ptr<Device> device;
+    std::unique_ptr<Framebuffer> fb;
+    std::unique_ptr<bench::GlPlayer> gl;
+};
+
+Renderers& renderers(const std::string& name) {
+    static std::map<std::string, Renderers> all;
+    Renderers& r = all[name];
+    if (!r.scene) {
+        const scene::Scene& s = bench::cached_scene(name);
+        r.frame = s.make_frame();
+        DeviceOptions o;
+        o.threads = g_threads;
+        r.device = std::make_unique<Device>(o);
+        r.fb = std::make_unique<Framebuffer>(s.width, s.height);
+        r.gl = std::make_unique<bench::GlPlayer>(s, g_threads);
+        r.scene = &s;
+    }
+    return r;
+}
+
+double fraction_over_8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    std::size_t over = 0;
+    for (std::size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a[i + std::size_t(c)]) - int(b[i + std::size_t(c)])) > 8) {
+                ++over;
+                break;
+            }
+    return a.empty() ? 0.0 : double(over) / double(a.size() / 4);
+}
+
+void BM_Tessera(benchmark::State& state, const std::string& name) {
+    Renderers* r = nullptr;
+    try {
+        r = &renderers(name);
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    FrameStats stats;
+    r->device->submit(r->frame, *r->fb, &stats).wait();  // warm-up
+    for (auto _ : state) r->device->submit(r->frame, *r->fb).wait();
+    state.counters["triangles"] = double(stats.triangles_in);
+    state.counters["pixels"] = double(stats.pixels_shaded);
+}
+
+void BM_Llvmpipe(benchmark::State& state, const std::string& name) {
+    Renderers* r = nullptr;
+    try {
+        r = &renderers(name);
+        r->gl->draw_frame();  // warm-up (llvmpipe compiles its shaders here)
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    for (auto _ : state) r->gl->draw_frame();
+    r->device->submit(r->frame, *r->fb).wait();
+    state.counters["diff_over_8"] = fraction_over_8(r->fb->read_rgba8_top_down(), r->gl->read_rgba8_top_down());
+    state.SetLabel(r->gl->renderer());
+}
+
+// Console output as usual, plus the frame times kept for the final table.
+class Collector : public benchmark::ConsoleReporter {
+public:
+    Collector() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+    std::map<std::string, double> ms;  // function name -> ms per frame
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& run : runs)
+            if (!run.error_occurred && run.run_type == Run::RT_Iteration && run.iterations > 0)
+                ms[run.run_name.function_name] = run.real_accumulated_time / double(run.iterations) * 1e3;
+        ConsoleReporter::ReportRuns(runs);
+    }
+};
+
+std::string bench_name(const std::string& scene, const char* renderer) {
+    return "vs_llvmpipe/" + scene + "/" + renderer + "/threads:" + std::to_string(g_threads);
+}
+
+int run_children(const std::vector<std::string>& args, const std::string& thread_list) {
+    int status_all = 0;
+    std::size_t pos = 0;
+    while (pos <= thread_list.size()) {
+        const std::size_t comma = std::min(thread_list.find(',', pos), thread_list.size());
+        const std::string t = thread_list.substr(pos, comma - pos);
+        pos = comma + 1;
+        if (t.empty()) continue;
+        std::vector<std::string> child = {args[0], "--threads=" + t};
+        for (std::size_t i = 1; i < args.size(); ++i)
+            child.push_back(args[i].rfind("--benchmark_out=", 0) == 0 ? args[i] + ".threads" + t : args[i]);
+        std::fflush(stdout);
+        const pid_t pid = fork();
+        if (pid == 0) {
+            std::vector<char*> argv;
+            for (std::string& a : child) argv.push_back(a.data());
+            argv.push_back(nullptr);
+            execv("/proc/self/exe", argv.data());
+            std::perror("execv /proc/self/exe");
+            _exit(127);
+        }
+        int status = 0;
+        if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) status_all = 1;
+    }
+    return status_all;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args;
+    std::string thread_list = "1,2";
+    bool child = false;
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a.rfind("--threads=", 0) == 0) {
+            g_threads = std::atoi(a.c_str() + 10);
+            child = true;
+        } else if (a.rfind("--thread-list=", 0) == 0) {
+            thread_list = a.substr(14);
+        } else {
+            args.push_back(a);
+        }
+    }
+    if (!child) return run_children(args, thread_list);
+    if (g_threads < 1) {
+        std::fprintf(stderr, "--threads must be >= 1\n");
+        return 2;
+    }
+    // Before any context exists (GlPlayer sets it too).
+    setenv("LP_NUM_THREADS", std::to_string(g_threads).c_str(), 1);
+
+    std::vector<char*> bargv;
+    for (std::string& a : args) bargv.push_back(a.data());
+    int bargc = int(bargv.size());
+    bargv.push_back(nullptr);
+
+    for (const std::string& s : bench::standard_scenes()) {
+        benchmark::RegisterBenchmark(bench_name(s, "tessera").c_str(), BM_Tessera, s)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+        benchmark::RegisterBenchmark(bench_name(s, "llvmpipe").c_str(), BM_Llvmpipe, s)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+    benchmark::Initialize(&bargc, bargv.data());
+    if (benchmark::ReportUnrecognizedArguments(bargc, bargv.data())) return 2;
+    Collector collector;
+    benchmark::RunSpecifiedBenchmarks(&collector);
+
+    std::printf("\ntessera vs llvmpipe, %d thread%s, ms per frame (ratio = llvmpipe / tessera)\n", g_threads,
+                g_threads == 1 ? "" : "s");
+    std::printf("%-28s %12s %12s %8s\n", "scene", "tessera", "llvmpipe", "ratio");
+    for (const std::string& s : bench::standard_scenes()) {
+        const auto t = collector.ms.find(bench_name(s, "tessera"));
+        const auto l = collector.ms.find(bench_name(s, "llvmpipe"));
+        if (t == collector.ms.end() || l == collector.ms.end()) continue;
+        std::printf("%-28s %12.2f %12.2f %7.2fx\n", s.c_str(), t->second, l->second, l->second / t->second);
+    }
+    benchmark::Shutdown();
+    return 0;
+}
