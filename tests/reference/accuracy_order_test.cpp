@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace tessera::reference {
 namespace {
 
@@ -33,6 +35,8 @@ TEST_P(AccuracyOrder, DenserTessellationLowersGouraudError) {
         EXPECT_GT(d.pixels, 10000u);
         EXPECT_LT(d.rmse, previous);
         previous = d.rmse;
+        std::printf("%s, %d segments: %s\n", p.kind == ShapeKind::Sphere ? "sphere" : "torus", segments,
+                    d.summary().c_str());
     }
 }
 
@@ -40,7 +44,9 @@ TEST_P(AccuracyOrder, SmoothBeatsFlatAtEqualTessellation) {
     ProceduralScene p;
     p.kind = GetParam();
     const ReferenceImage ref = render_reference(p);
-    for (int segments : {8, 16, 32, 64}) {
+    // From 16 segments on: at 8 the torus tube has 4 sides, and both shadings
+    // are equally wrong (RMSE ~70/255).
+    for (int segments : {16, 32, 64, 128}) {
         p.segments = segments;
         p.flat = false;
         const auto smooth = error_against_reference(p, ref);

@@ -43,11 +43,25 @@ double intersect_torus(double major, double minor, const glm::dvec3& o, const gl
     if (enter < 0.0 && glm::length(o + s * u) > major + minor) return -1.0;
     if (enter > s && glm::length(o + s * u) > major + minor) s = enter;
     const double eps = 1e-11 * (major + minor);
+    // Sphere tracing slows down (and can stall) on rays that graze the tube,
+    // so steps are at least min_step; a step that lands inside is bisected
+    // back to the surface. A dip shallower than ~min_step^2 may be missed:
+    // far below a pixel.
+    const double min_step = 1e-5 * (major + minor);
     if (torus_distance(major, minor, o + s * u) < 0.0) return -1.0;  // starts inside: not a scene we make
-    for (int i = 0; i < 4000 && s <= s_end; ++i) {
+    for (int i = 0; i < 1000000 && s <= s_end; ++i) {
         const double dist = torus_distance(major, minor, o + s * u);
         if (dist < eps) return s / len;
-        s += dist;
+        const double next = s + std::max(dist, min_step);
+        if (torus_distance(major, minor, o + next * u) < 0.0) {
+            double a = s, b = next;  // outside at a, inside at b
+            for (int k = 0; k < 80 && b - a > eps; ++k) {
+                const double m = 0.5 * (a + b);
+                (torus_distance(major, minor, o + m * u) < 0.0 ? b : a) = m;
+            }
+            return b <= s_end ? b / len : -1.0;
+        }
+        s = next;
     }
     return -1.0;
 }

@@ -48,12 +48,27 @@ TEST(DepthRange, ZFightingBeyondFloatDepthResolution) {
                 nearer_wins(far_first), kSize * kSize);
 }
 
-TEST(DepthRange, FarPlaneAtOneMillionStillDraws) {
-    // Just inside the far plane: drawn; just beyond it (by 1%): not.
-    const Result inside = render(kSize, kSize, {quad_at(-0.99e6f, kRed)});
-    const Result beyond = render(kSize, kSize, {quad_at(-1.01e6f, kRed)});
-    EXPECT_EQ(inside.count_red(255), std::size_t(kSize * kSize));
-    EXPECT_EQ(beyond.count_red(255), 0u);
+TEST(DepthRange, FarPlaneAtOneMillionIsClippedWithNearOne) {
+    // near 1, far 1e6: just inside (5e5) drawn, beyond (2e6) clipped.
+    const glm::mat4 proj = glm::perspective(glm::radians(60.0f), 1.0f, 1.0f, 1e6f);
+    Item inside = quad_at(-0.5e6f, kRed), beyond = quad_at(-2e6f, kRed);
+    inside.state.projection = beyond.state.projection = proj;
+    EXPECT_EQ(render(kSize, kSize, {inside}).count_red(255), std::size_t(kSize * kSize));
+    EXPECT_EQ(render(kSize, kSize, {beyond}).count_red(255), 0u);
+}
+
+TEST(DepthRange, FarPlaneDegeneratesInFloatAtNearOneTenThousandth) {
+    // near 1e-4, far 1e6: the float projection matrix has m22 = -(f+n)/(f-n)
+    // rounded to exactly -1 and m32 = -2e-4, so z_c = -z_e - 2e-4 rounds to
+    // w_c = -z_e for every |z_e| > ~4096: such points sit exactly on the far
+    // plane (z_ndc = 1, z_w = 1), before it and beyond it alike. They fail
+    // depth_func less against a clear depth of 1 and pass lequal. A property
+    // of float matrices at a 1e10 ratio, the same in OpenGL; not a bug.
+    Item inside = quad_at(-0.99e6f, kRed), beyond = quad_at(-1.01e6f, kRed);
+    EXPECT_EQ(render(kSize, kSize, {inside}).count_red(255), 0u);  // z_w == 1 == clear depth: less fails
+    inside.state.depth_func = beyond.state.depth_func = CompareFunc::LEqual;
+    EXPECT_EQ(render(kSize, kSize, {inside}).count_red(255), std::size_t(kSize * kSize));
+    EXPECT_EQ(render(kSize, kSize, {beyond}).count_red(255), std::size_t(kSize * kSize)) << "beyond far, on it in float";
 }
 
 }  // namespace

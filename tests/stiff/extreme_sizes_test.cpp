@@ -19,11 +19,9 @@ double peak_rss_mib() {
 }
 
 double available_mib() {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    double kib = 0;
-    while (in >> key >> kib)
-        if (key == "MemAvailable:") return kib / 1024.0;
+    std::ifstream in("/proc/meminfo");  // lines "MemAvailable:   123456 kB"
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("MemAvailable:", 0) == 0) return std::stod(line.substr(13)) / 1024.0;
     return 0;
 }
 

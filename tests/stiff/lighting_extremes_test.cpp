@@ -52,10 +52,11 @@ void expect_probes_match(const DrawState& s, const std::vector<Probe>& probes, c
         }
     }
     const Result r = render(kSize, kSize, {{g, s}});
+    std::size_t skipped = 0;
     for (std::size_t i = 0; i < probes.size(); ++i) {
         const tessera::test::ReferenceVertex ref =
             tessera::test::reference_vertex(s, glm::vec4(probes[i].position, 1.0f), &probes[i].normal, nullptr);
-        if (ref.near_discontinuity) continue;
+        if (ref.near_discontinuity && ++skipped) continue;
         const glm::vec3 corner = probes[i].position;
         const std::uint8_t* px = r.at(int(corner.x) + 1, int(corner.y) - 7);
         for (int c = 0; c < 4; ++c) {
@@ -63,6 +64,7 @@ void expect_probes_match(const DrawState& s, const std::vector<Probe>& probes, c
             EXPECT_NEAR(int(px[c]), expected, 1) << what << ", probe " << i << ", channel " << c;
         }
     }
+    EXPECT_LE(skipped, probes.size() / 4) << what << ": too few probes away from a discontinuity";
 }
 
 // Normals fanning out from +z, for a directional light and highlight along +z.

@@ -35,10 +35,10 @@ TEST_P(WatertightModel, FrontAndBackCountsAgreeAtEveryPixel) {
     }
     const glm::vec3 center = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
-    Geometry g;  // the Mesh view of the loaded data; Geometry only for its mesh() shape
     const Mesh view = mesh.view();
 
     std::size_t covered = 0;
+    Device device;
     for (int i = 0; i < kRotations; ++i) {
         // Axes spread over the sphere (golden angle), angles over a full turn;
         // even i: orthographic, odd i: perspective from 3 radii away.
@@ -57,7 +57,6 @@ TEST_P(WatertightModel, FrontAndBackCountsAgreeAtEveryPixel) {
         back.cull_face = CullFace::Front;
         Result counts[2];
         for (int side = 0; side < 2; ++side) {
-            Device device;
             Framebuffer fb(kSize, kSize);
             Frame frame;
             frame.clear_color = glm::vec4(0.0f);
