@@ -185,17 +185,18 @@ GLuint upload(GLenum target, const std::vector<T>& data) {
 
 struct GlPlayer::Impl {
     const Scene& scene;
+    int width, height;  // the scene's, kept for the destructor
     OSMesaContext ctx = nullptr;
     std::vector<std::uint8_t> winsys;
     GLuint fbo = 0, color_rb = 0, depth_rb = 0;
     std::vector<Buffers> buffers;
     std::string renderer;
 
-    explicit Impl(const Scene& s) : scene(s) {}
+    explicit Impl(const Scene& s) : scene(s), width(s.width), height(s.height) {}
 
     void make_current() {
         if (OSMesaGetCurrentContext() == ctx) return;
-        if (!OSMesaMakeCurrent(ctx, winsys.data(), GL_UNSIGNED_BYTE, scene.width, scene.height))
+        if (!OSMesaMakeCurrent(ctx, winsys.data(), GL_UNSIGNED_BYTE, width, height))
             throw GlPlayerError("OSMesaMakeCurrent failed");
     }
 

@@ -1,7 +1,7 @@
 // tessera side by side with Mesa's llvmpipe (through OSMesa) on the standard
 // scenes, with the same thread count, in the same run.
 //
-//   tessera_bench_vs_llvmpipe [--threads=N | --thread-list=1,2] [benchmark flags]
+//   tessera_bench_vs_llvmpipe [--threads=N | --thread-list=1,2] [--dump-images=DIR] [benchmark flags]
 //
 // Mesa reads LP_NUM_THREADS once per process, so one process measures one
 // thread count: with --threads=N this process does; otherwise (default
@@ -13,7 +13,8 @@
 // buffer objects uploaded before the timed loop, glFinish. Scene loading,
 // upload and one warm-up frame are outside the timed loop. The llvmpipe
 // benchmark's counter diff_over_8 is the fraction of pixels whose RGB differs
-// from tessera's by more than 8/255 (a check that both drew the same scene).
+// from tessera's by more than 8/255 (a check that both drew the same scene);
+// --dump-images writes both last frames as DIR/<scene>.threadsN.<renderer>.ppm.
 // At the end a table gives both frame times and the ratio llvmpipe/tessera.
 #include "bench_common.h"
 #include "gl_player.h"
@@ -36,6 +37,7 @@ namespace {
 using namespace tessera;
 
 int g_threads = 1;
+std::string g_dump_dir;  // --dump-images=DIR: both renderers' last frame as PPM
 
 // Both renderers of one scene, made on first use and kept for the process.
 struct Renderers {
@@ -46,9 +48,14 @@ struct Renderers {
     std::unique_ptr<bench::GlPlayer> gl;
 };
 
-Renderers& renderers(const std::string& name) {
+// Destroyed explicitly at the end of main, while Mesa is still whole.
+std::map<std::string, Renderers>& all_renderers() {
     static std::map<std::string, Renderers> all;
-    Renderers& r = all[name];
+    return all;
+}
+
+Renderers& renderers(const std::string& name) {
+    Renderers& r = all_renderers()[name];
     if (!r.scene) {
         const scene::Scene& s = bench::cached_scene(name);
         r.frame = s.make_frame();
@@ -71,6 +78,14 @@ double fraction_over_8(const std::vector<std::uint8_t>& a, const std::vector<std
                 break;
             }
     return a.empty() ? 0.0 : double(over) / double(a.size() / 4);
+}
+
+void write_ppm(const std::string& path, const std::vector<std::uint8_t>& rgba, int w, int h) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return;
+    std::fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) std::fwrite(&rgba[i], 1, 3, f);
+    std::fclose(f);
 }
 
 void BM_Tessera(benchmark::State& state, const std::string& name) {
@@ -99,7 +114,13 @@ void BM_Llvmpipe(benchmark::State& state, const std::string& name) {
     }
     for (auto _ : state) r->gl->draw_frame();
     r->device->submit(r->frame, *r->fb).wait();
-    state.counters["diff_over_8"] = fraction_over_8(r->fb->read_rgba8_top_down(), r->gl->read_rgba8_top_down());
+    const auto ours = r->fb->read_rgba8_top_down(), theirs = r->gl->read_rgba8_top_down();
+    state.counters["diff_over_8"] = fraction_over_8(ours, theirs);
+    if (!g_dump_dir.empty()) {
+        const std::string stem = g_dump_dir + "/" + name + ".threads" + std::to_string(g_threads);
+        write_ppm(stem + ".tessera.ppm", ours, r->scene->width, r->scene->height);
+        write_ppm(stem + ".llvmpipe.ppm", theirs, r->scene->width, r->scene->height);
+    }
     state.SetLabel(r->gl->renderer());
 }
 
@@ -150,8 +171,8 @@ int run_children(const std::vector<std::string>& args, const std::string& thread
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<std::string> args;
-    std::string thread_list = "1,2";
+    std::vector<std::string> args;  // what goes on to children, or to Google Benchmark
+    std::string thread_list = "1,2", dump_dir;
     bool child = false;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
@@ -160,11 +181,17 @@ int main(int argc, char** argv) {
             child = true;
         } else if (a.rfind("--thread-list=", 0) == 0) {
             thread_list = a.substr(14);
+        } else if (a.rfind("--dump-images=", 0) == 0) {
+            dump_dir = a.substr(14);
         } else {
             args.push_back(a);
         }
     }
-    if (!child) return run_children(args, thread_list);
+    if (!child) {
+        if (!dump_dir.empty()) args.push_back("--dump-images=" + dump_dir);
+        return run_children(args, thread_list);
+    }
+    g_dump_dir = dump_dir;
     if (g_threads < 1) {
         std::fprintf(stderr, "--threads must be >= 1\n");
         return 2;
@@ -189,6 +216,7 @@ int main(int argc, char** argv) {
     if (benchmark::ReportUnrecognizedArguments(bargc, bargv.data())) return 2;
     Collector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
+    all_renderers().clear();
 
     std::printf("\ntessera vs llvmpipe, %d thread%s, ms per frame (ratio = llvmpipe / tessera)\n", g_threads,
                 g_threads == 1 ? "" : "s");
