@@ -15,15 +15,16 @@ namespace {
 
 constexpr double kTol = 2e-5;  // as vertex_kernel_test's color tolerance
 
-// 11 copies of one vertex (a full AVX2 batch plus a ragged tail): every copy
-// must give the same result; returns vertex 0.
+// 19 copies of one vertex (a full AVX-512 batch plus a ragged tail; two full
+// AVX2 batches): every copy must give the same result; returns vertex 0.
 struct Shaded {
     glm::vec4 clip, front, back;
     float dist[kMaxClipPlanes];
 };
 Shaded shade_one(const KernelCopy& k, const DrawState& s, glm::vec4 p, const glm::vec3* n, const glm::vec4* c) {
+    constexpr int kCopies = 19;
     Mesh m;
-    for (int i = 0; i < 11; ++i) {
+    for (int i = 0; i < kCopies; ++i) {
         m.positions.push_back(p);
         if (n) m.normals.push_back(*n);
         if (c) m.colors.push_back(*c);
@@ -31,7 +32,7 @@ Shaded shade_one(const KernelCopy& k, const DrawState& s, glm::vec4 p, const glm
     const OutputBuffers b = shade(k, s, m);
     EXPECT_TRUE(b.guard_intact());
     Shaded r{};
-    for (int i = 0; i < 11; ++i)
+    for (int i = 0; i < kCopies; ++i)
         for (std::size_t a = 0; a < b.arrays.size(); ++a)
             EXPECT_EQ(std::memcmp(&b.arrays[a][i], &b.arrays[a][0], 4), 0) << "copy " << i << " array " << a;
     for (int q = 0; q < 4; ++q) {
@@ -127,6 +128,29 @@ TEST_P(VertexEdges, ShininessZeroGivesTheFullHighlightEvenWhereNDotHIsZero) {
     expect_color(r.front, glm::dvec4(0.5, 0.5, 0.5, 1.0), "0^0");
     const glm::vec3 away(-1, 0, 0);  // n.l < 0: f = 0, no highlight
     expect_color(shade_one(k, s, {0, 0, 0, 1}, &away, nullptr).front, glm::dvec4(0, 0, 0, 1), "unlit side");
+}
+
+// Specular factors below 2^-64 are exactly 0 (lighting_pow: no subnormal
+// arithmetic); just above, the highlight is there.
+TEST_P(VertexEdges, InvisibleHighlightsAreExactlyZero) {
+    const KernelCopy& k = GetParam();
+    TESSERA_SKIP_UNLESS_CPU_RUNS(k);
+    DrawState s = lit_state();
+    s.lights[0].ambient = {0, 0, 0, 1};
+    s.lights[0].specular = {1, 1, 1, 1};
+    s.front_material = Material{};
+    s.front_material.ambient = s.front_material.diffuse = s.front_material.emission = {0, 0, 0, 1};
+    s.front_material.specular = {1, 1, 1, 1};
+    s.front_material.shininess = 128.0f;
+    auto highlight = [&](float n_dot_h) {
+        // Light from +z, viewer at +z: h = (0,0,1); n at the angle whose cosine is n_dot_h.
+        const glm::vec3 n(std::sqrt(1.0f - n_dot_h * n_dot_h), 0.0f, n_dot_h);
+        return shade_one(k, s, {0, 0, 0, 1}, &n, nullptr).front;
+    };
+    const glm::vec4 invisible = highlight(0.6f);  // 0.6^128 = 4e-29 < 2^-64
+    for (int q = 0; q < 3; ++q) EXPECT_EQ(invisible[q], 0.0f) << "channel " << q;
+    const glm::vec4 faint = highlight(0.8f);  // 0.8^128 = 4e-13
+    for (int q = 0; q < 3; ++q) EXPECT_NEAR(faint[q], std::pow(0.8, 128.0), 1e-14) << "channel " << q;
 }
 
 TEST_P(VertexEdges, HugeShininessStaysFiniteAndClose) {
