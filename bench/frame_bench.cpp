@@ -4,18 +4,23 @@
 //   frame/<scene>/<isa>/threads:N   the example and standard scenes of
 //                                   apps/scenes per instruction set ("auto":
 //                                   the best the CPU has)
-//   specialization/<scene>/<specialized|generic>/threads:N
+//   specialization/<scene>/threads:N
 //                                   the vertex-bound scene lit by one
-//                                   directional diffuse-only light, with the
-//                                   kernels specialized for that state and with
-//                                   DeviceOptions::generic_kernels (same run)
+//                                   directional diffuse-only light, frames
+//                                   with the kernels specialized for that
+//                                   state and with DeviceOptions::generic_kernels,
+//                                   alternating (counters specialized_ms,
+//                                   generic_ms: medians; speedup)
 // The label of a specialization benchmark is FrameStats::draw_kernels of the
-// first draw: the variants that actually ran.
+// first draw, specialized | generic: the variants that actually ran.
 #include "bench_common.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -78,13 +83,44 @@ Frame directional_diffuse_frame(const scene::Scene& s) {
     return frame;
 }
 
-void BM_Specialization(benchmark::State& state, const std::string& name, bool generic) {
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One iteration = one frame with the specialized kernels, then one with
+// DeviceOptions::generic_kernels, each timed alone (alternating, so a change
+// of load on the machine hits both alike). Counters: the medians and their ratio.
+void BM_Specialization(benchmark::State& state, const std::string& name) {
     const scene::Scene* s = load_or_skip(state, name);
     if (!s) return;
+    const Frame frame = directional_diffuse_frame(*s);
     DeviceOptions o;
     o.threads = static_cast<int>(state.range(0));
-    o.generic_kernels = generic;
-    run_frames(state, *s, directional_diffuse_frame(*s), o);
+    Device specialized(o);
+    o.generic_kernels = true;
+    Device generic(o);
+    Framebuffer fb_s(s->width, s->height), fb_g(s->width, s->height);
+    FrameStats stats_s, stats_g;
+    specialized.submit(frame, fb_s, &stats_s).wait();  // warm-up: sizes the frame arenas
+    generic.submit(frame, fb_g, &stats_g).wait();
+    std::vector<double> ms_s, ms_g;
+    auto timed = [](Device& d, const Frame& f, Framebuffer& fb) {
+        const auto t0 = std::chrono::steady_clock::now();
+        d.submit(f, fb).wait();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    for (auto _ : state) {
+        ms_s.push_back(timed(specialized, frame, fb_s));
+        ms_g.push_back(timed(generic, frame, fb_g));
+    }
+    state.counters["specialized_ms"] = median(ms_s);
+    state.counters["generic_ms"] = median(ms_g);
+    state.counters["speedup"] = median(ms_g) / median(ms_s);
+    state.counters["triangles"] = static_cast<double>(stats_s.triangles_in);
+    if (!stats_s.draw_kernels.empty() && !stats_g.draw_kernels.empty())
+        state.SetLabel(stats_s.draw_kernels.front() + " | " + stats_g.draw_kernels.front());
 }
 
 void register_all() {
@@ -102,15 +138,13 @@ void register_all() {
                 ->UseRealTime();
     }
     const std::string scene = "bench_vertex_bound.json";
-    for (bool generic : {false, true})
-        benchmark::RegisterBenchmark(
-            ("specialization/" + scene + (generic ? "/generic" : "/specialized")).c_str(), BM_Specialization,
-            scene, generic)
-            ->Arg(1)
-            ->Arg(2)
-            ->ArgName("threads")
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+    benchmark::RegisterBenchmark(("specialization/" + scene).c_str(), BM_Specialization, scene)
+        ->Arg(1)
+        ->Arg(2)
+        ->ArgName("threads")
+        ->Iterations(5)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
 }
 
 }  // namespace

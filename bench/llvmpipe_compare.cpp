@@ -1,21 +1,24 @@
 // tessera side by side with Mesa's llvmpipe (through OSMesa) on the standard
 // scenes, with the same thread count, in the same run.
 //
-//   tessera_bench_vs_llvmpipe [--threads=N | --thread-list=1,2] [--dump-images=DIR] [benchmark flags]
+//   tessera_bench_vs_llvmpipe [--threads=N | --thread-list=1,2] [--pairs=5]
+//                             [--dump-images=DIR] [benchmark flags]
 //
 // Mesa reads LP_NUM_THREADS once per process, so one process measures one
 // thread count: with --threads=N this process does; otherwise (default
 // --thread-list=1,2) it re-executes itself once per count, passing every
 // other flag on (a --benchmark_out=FILE becomes FILE.threadsN per child).
 //
-// Benchmarks: vs_llvmpipe/<scene>/<tessera|llvmpipe>/threads:N, one frame
-// per iteration: tessera submit + wait; llvmpipe clear, draws from vertex
-// buffer objects uploaded before the timed loop, glFinish. Scene loading,
-// upload and one warm-up frame are outside the timed loop. The llvmpipe
-// benchmark's counter diff_over_8 is the fraction of pixels whose RGB differs
-// from tessera's by more than 8/255 (a check that both drew the same scene);
-// --dump-images writes both last frames as DIR/<scene>.threadsN.<renderer>.ppm.
-// At the end a table gives both frame times and the ratio llvmpipe/tessera.
+// Benchmarks: vs_llvmpipe/<scene>/threads:N. Each of its --pairs iterations
+// draws one tessera frame (submit + wait) and then one llvmpipe frame (clear,
+// draws from vertex buffer objects uploaded before the timed loop, glFinish),
+// each timed alone; alternating them makes a change of load on the machine
+// hit both alike. Scene loading, upload and one warm-up frame of each are
+// outside the timed loop. Counters: tessera_ms and llvmpipe_ms (medians),
+// ratio = llvmpipe_ms / tessera_ms, diff_over_8 = fraction of pixels whose
+// RGB differs between the two by more than 8/255 (a check that both drew the
+// same scene). --dump-images writes both last frames as
+// DIR/<scene>.threadsN.<renderer>.ppm. A table of all three ends the output.
 #include "bench_common.h"
 #include "gl_player.h"
 
@@ -25,6 +28,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -88,57 +92,68 @@ void write_ppm(const std::string& path, const std::vector<std::uint8_t>& rgba, i
     std::fclose(f);
 }
 
-void BM_Tessera(benchmark::State& state, const std::string& name) {
-    Renderers* r = nullptr;
-    try {
-        r = &renderers(name);
-    } catch (const std::exception& e) {
-        state.SkipWithError(e.what());
-        return;
-    }
-    FrameStats stats;
-    r->device->submit(r->frame, *r->fb, &stats).wait();  // warm-up
-    for (auto _ : state) r->device->submit(r->frame, *r->fb).wait();
-    state.counters["triangles"] = double(stats.triangles_in);
-    state.counters["pixels"] = double(stats.pixels_shaded);
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void BM_Llvmpipe(benchmark::State& state, const std::string& name) {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One iteration = one tessera frame, then one llvmpipe frame: load changes
+// on the machine hit both alike. The counters are the medians.
+void BM_Pair(benchmark::State& state, const std::string& name) {
     Renderers* r = nullptr;
+    FrameStats stats;
     try {
         r = &renderers(name);
-        r->gl->draw_frame();  // warm-up (llvmpipe compiles its shaders here)
+        r->device->submit(r->frame, *r->fb, &stats).wait();  // warm-up: frame arenas
+        r->gl->draw_frame();                                  // warm-up: llvmpipe compiles its shaders
     } catch (const std::exception& e) {
         state.SkipWithError(e.what());
         return;
     }
-    for (auto _ : state) r->gl->draw_frame();
-    r->device->submit(r->frame, *r->fb).wait();
+    std::vector<double> te, lp;
+    for (auto _ : state) {
+        auto t0 = std::chrono::steady_clock::now();
+        r->device->submit(r->frame, *r->fb).wait();
+        te.push_back(ms_since(t0));
+        t0 = std::chrono::steady_clock::now();
+        r->gl->draw_frame();
+        lp.push_back(ms_since(t0));
+    }
     const auto ours = r->fb->read_rgba8_top_down(), theirs = r->gl->read_rgba8_top_down();
-    state.counters["diff_over_8"] = fraction_over_8(ours, theirs);
     if (!g_dump_dir.empty()) {
         const std::string stem = g_dump_dir + "/" + name + ".threads" + std::to_string(g_threads);
         write_ppm(stem + ".tessera.ppm", ours, r->scene->width, r->scene->height);
         write_ppm(stem + ".llvmpipe.ppm", theirs, r->scene->width, r->scene->height);
     }
+    state.counters["tessera_ms"] = median(te);
+    state.counters["llvmpipe_ms"] = median(lp);
+    state.counters["ratio"] = median(lp) / median(te);
+    state.counters["diff_over_8"] = fraction_over_8(ours, theirs);
+    state.counters["triangles"] = double(stats.triangles_in);
     state.SetLabel(r->gl->renderer());
 }
 
-// Console output as usual, plus the frame times kept for the final table.
+// Console output as usual, plus the counters kept for the final table.
 class Collector : public benchmark::ConsoleReporter {
 public:
     Collector() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
-    std::map<std::string, double> ms;  // function name -> ms per frame
+    std::map<std::string, std::map<std::string, double>> counters;  // function name -> counters
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs)
-            if (!run.error_occurred && run.run_type == Run::RT_Iteration && run.iterations > 0)
-                ms[run.run_name.function_name] = run.real_accumulated_time / double(run.iterations) * 1e3;
+            if (!run.error_occurred && run.run_type == Run::RT_Iteration)
+                for (const auto& [k, c] : run.counters) counters[run.run_name.function_name][k] = c.value;
         ConsoleReporter::ReportRuns(runs);
     }
 };
 
-std::string bench_name(const std::string& scene, const char* renderer) {
-    return "vs_llvmpipe/" + scene + "/" + renderer + "/threads:" + std::to_string(g_threads);
+std::string bench_name(const std::string& scene) {
+    return "vs_llvmpipe/" + scene + "/threads:" + std::to_string(g_threads);
 }
 
 int run_children(const std::vector<std::string>& args, const std::string& thread_list) {
@@ -173,6 +188,7 @@ int run_children(const std::vector<std::string>& args, const std::string& thread
 int main(int argc, char** argv) {
     std::vector<std::string> args;  // what goes on to children, or to Google Benchmark
     std::string thread_list = "1,2", dump_dir;
+    int pairs = 5;
     bool child = false;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
@@ -181,6 +197,8 @@ int main(int argc, char** argv) {
             child = true;
         } else if (a.rfind("--thread-list=", 0) == 0) {
             thread_list = a.substr(14);
+        } else if (a.rfind("--pairs=", 0) == 0) {
+            pairs = std::max(1, std::atoi(a.c_str() + 8));
         } else if (a.rfind("--dump-images=", 0) == 0) {
             dump_dir = a.substr(14);
         } else {
@@ -189,6 +207,7 @@ int main(int argc, char** argv) {
     }
     if (!child) {
         if (!dump_dir.empty()) args.push_back("--dump-images=" + dump_dir);
+        args.push_back("--pairs=" + std::to_string(pairs));
         return run_children(args, thread_list);
     }
     g_dump_dir = dump_dir;
@@ -204,14 +223,11 @@ int main(int argc, char** argv) {
     int bargc = int(bargv.size());
     bargv.push_back(nullptr);
 
-    for (const std::string& s : bench::standard_scenes()) {
-        benchmark::RegisterBenchmark(bench_name(s, "tessera").c_str(), BM_Tessera, s)
+    for (const std::string& s : bench::standard_scenes())
+        benchmark::RegisterBenchmark(bench_name(s).c_str(), BM_Pair, s)
+            ->Iterations(pairs)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
-        benchmark::RegisterBenchmark(bench_name(s, "llvmpipe").c_str(), BM_Llvmpipe, s)
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
-    }
     benchmark::Initialize(&bargc, bargv.data());
     if (benchmark::ReportUnrecognizedArguments(bargc, bargv.data())) return 2;
     Collector collector;
@@ -222,10 +238,10 @@ int main(int argc, char** argv) {
                 g_threads == 1 ? "" : "s");
     std::printf("%-28s %12s %12s %8s\n", "scene", "tessera", "llvmpipe", "ratio");
     for (const std::string& s : bench::standard_scenes()) {
-        const auto t = collector.ms.find(bench_name(s, "tessera"));
-        const auto l = collector.ms.find(bench_name(s, "llvmpipe"));
-        if (t == collector.ms.end() || l == collector.ms.end()) continue;
-        std::printf("%-28s %12.2f %12.2f %7.2fx\n", s.c_str(), t->second, l->second, l->second / t->second);
+        const auto it = collector.counters.find(bench_name(s));
+        if (it == collector.counters.end()) continue;
+        auto& c = it->second;
+        std::printf("%-28s %12.2f %12.2f %7.2fx\n", s.c_str(), c["tessera_ms"], c["llvmpipe_ms"], c["ratio"]);
     }
     benchmark::Shutdown();
     return 0;

@@ -94,18 +94,17 @@ def make(results_dir, root):
            f"{os.cpu_count()} cores; Mesa {renderer or 'llvmpipe'} through OSMesa. "
            "Each ratio comes from one process that timed both renderers.", ""]
 
-    out += ["**Frames, tessera vs llvmpipe** (1920x1080, ms per frame, same thread count: tessera "
-            "`DeviceOptions::threads`, llvmpipe `LP_NUM_THREADS`; ratio = llvmpipe / tessera, above 1 "
-            "means tessera is faster)", ""]
+    out += ["**Frames, tessera vs llvmpipe** (1920x1080, median ms per frame of frames drawn alternately "
+            "by both, same thread count: tessera `DeviceOptions::threads`, llvmpipe `LP_NUM_THREADS`; "
+            "ratio = llvmpipe / tessera, above 1 means tessera is faster)", ""]
     rows = []
     for key, title in SCENES:
         for t in sorted(vs):
-            te = by_prefix(vs[t], f"vs_llvmpipe/{key}/tessera/")
-            lp = by_prefix(vs[t], f"vs_llvmpipe/{key}/llvmpipe/")
-            if not te or not lp:
+            b = by_prefix(vs[t], f"vs_llvmpipe/{key}/threads:{t}")
+            if not b:
                 continue
-            rows.append([f"{title} (`{key}`)", str(t), f"{ms(te):.1f}", f"{ms(lp):.1f}",
-                         f"{ms(lp) / ms(te):.2f}", f"{lp.get('diff_over_8', 0) * 100:.2f}%"])
+            rows.append([f"{title} (`{key}`)", str(t), f"{b['tessera_ms']:.1f}", f"{b['llvmpipe_ms']:.1f}",
+                         f"**{b['ratio']:.2f}**", f"{b.get('diff_over_8', 0) * 100:.2f}%"])
     out += table(["scene", "threads", "tessera ms", "llvmpipe ms", "ratio", "pixels differing > 8/255"], rows)
 
     out += ["", "**Vertex shading**, one thread, M vertices/s (speed-up over scalar), specialized "
@@ -126,24 +125,24 @@ def make(results_dir, root):
         rows.append(row)
     out += table(["lighting"] + [n for _, n in ISAS] + ["variant"], rows)
 
-    out += ["", "**Specialization pays**: the specialized variant vs `force_generic` (vertex kernels, one "
-            "thread, M vertices/s) and a whole frame of the vertex-bound scene lit by one directional "
-            "diffuse light with `DeviceOptions::generic_kernels` off and on (ms per frame)", ""]
+    out += ["", "**Specialization pays**: vertex kernels with a specialized variant vs `force_generic` (one "
+            "thread, M vertices/s), and whole frames of the vertex-bound scene lit by one directional "
+            "diffuse light with `DeviceOptions::generic_kernels` off and on (median ms per frame, frames "
+            "alternating)", ""]
     rows = []
     for key, title in VERTEX_CONFIGS:
         for isa, isa_name in ISAS:
-            s = by_prefix(vertex, f"vertex/{key}/{isa}/specialized")
+            sp = by_prefix(vertex, f"vertex/{key}/{isa}/specialized")
             g = by_prefix(vertex, f"vertex/{key}/{isa}/generic")
-            if s and g and isa in ("scalar", "avx2", "avx512"):
-                rows.append([f"vertex kernel: {title}, {isa_name}", f"{s['items_per_second'] / 1e6:.1f}",
-                             f"{g['items_per_second'] / 1e6:.1f}",
-                             f"{s['items_per_second'] / g['items_per_second']:.2f}x"])
+            if sp and g and sp.get("label") != g.get("label"):
+                rows.append([f"vertex kernel, {title}, {isa_name} (`{sp.get('label', '')}`)",
+                             f"{sp['items_per_second'] / 1e6:.1f} M/s", f"{g['items_per_second'] / 1e6:.1f} M/s",
+                             f"{sp['items_per_second'] / g['items_per_second']:.2f}x"])
     for t in (1, 2):
-        s = by_prefix(frames, f"specialization/bench_vertex_bound.json/specialized/threads:{t}")
-        g = by_prefix(frames, f"specialization/bench_vertex_bound.json/generic/threads:{t}")
-        if s and g:
-            rows.append([f"frame, {t} thread{'s' if t > 1 else ''} (`{s.get('label', '')}`)", f"{ms(s):.1f} ms",
-                         f"{ms(g):.1f} ms", f"{ms(g) / ms(s):.2f}x"])
+        b = by_prefix(frames, f"specialization/bench_vertex_bound.json/threads:{t}")
+        if b:
+            rows.append([f"frame, vertex-bound scene, 1 directional diffuse light, {t} thread{'s' if t > 1 else ''}",
+                         f"{b['specialized_ms']:.1f} ms", f"{b['generic_ms']:.1f} ms", f"{b['speedup']:.2f}x"])
     out += table(["what", "specialized", "generic", "speed-up"], rows)
 
     out += ["", "**Triangle setup + binning**, one thread (internal `FrameBins`, no rasterization)", ""]
@@ -170,7 +169,7 @@ def make(results_dir, root):
             if not b:
                 row.append("n/a")
                 continue
-            cell = f"{b['pixels/s'] / 1e6:.0f}"
+            cell = f"{b['pixels/s'] / 1e6:.1f}"
             if key.startswith("small"):
                 cell += f" ({b['tris/s'] / 1e6:.1f} Mtris/s)"
             row.append(cell)

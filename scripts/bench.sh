@@ -32,10 +32,10 @@ run() {  # name, program, benchmark flags...
 run vertex tessera_bench_vertex --benchmark_min_time=0.2
 run setup tessera_bench_setup --benchmark_min_time=0.3
 run fill tessera_bench_fill --benchmark_min_time=0.5
-run frames tessera_bench_frames --benchmark_filter='^specialization/' --benchmark_min_time=1
+run frames tessera_bench_frames --benchmark_filter='^specialization/'
 # One process per thread count (Mesa reads LP_NUM_THREADS once): the program
 # re-executes itself and writes vs_llvmpipe.json.threads<N>.
-run vs_llvmpipe tessera_bench_vs_llvmpipe --thread-list="$threads_list" --benchmark_min_time=1
+run vs_llvmpipe tessera_bench_vs_llvmpipe --thread-list="$threads_list" --pairs=5
 for f in "$out"/vs_llvmpipe.json.threads*; do mv "$f" "$out/vs_llvmpipe.${f##*.json.}.json"; done
 
 echo "=== tessera bench: performance table ==="
