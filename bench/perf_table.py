@@ -107,8 +107,8 @@ def make(results_dir, root):
                          f"**{b['ratio']:.2f}**", f"{b.get('diff_over_8', 0) * 100:.2f}%"])
     out += table(["scene", "threads", "tessera ms", "llvmpipe ms", "ratio", "pixels differing > 8/255"], rows)
 
-    out += ["", "**Vertex shading**, one thread, M vertices/s (speed-up over scalar), specialized "
-            "variants; 16384 vertices in blocks of 1024", ""]
+    out += ["", "**Vertex shading**, one thread, M vertices per CPU second (speed-up over scalar), "
+            "specialized variants; 16384 vertices in blocks of 1024", ""]
     rows = []
     for key, title in VERTEX_CONFIGS:
         base = by_prefix(vertex, f"vertex/{key}/scalar/specialized")
@@ -145,7 +145,8 @@ def make(results_dir, root):
                          f"{b['specialized_ms']:.1f} ms", f"{b['generic_ms']:.1f} ms", f"{b['speedup']:.2f}x"])
     out += table(["what", "specialized", "generic", "speed-up"], rows)
 
-    out += ["", "**Triangle setup + binning**, one thread (internal `FrameBins`, no rasterization)", ""]
+    out += ["", "**Triangle setup + binning**, one thread, per CPU second (internal `FrameBins`, chunks of "
+            "2048 triangles, no rasterization)", ""]
     rows = []
     for key, title in [("grid_4px", "4x4-pixel grid cells, trivially accepted"),
                        ("grid_16px", "16x16-pixel grid cells"),
