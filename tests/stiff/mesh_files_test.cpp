@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -138,6 +139,21 @@ TEST(MeshFiles, ObjNonFiniteNormalsKeepOtherTrianglesExact) {
     for (int y = 8; y < 24; ++y)
         for (int x = 8; x < 24; ++x)
             for (int c = 0; c < 4; ++c) ASSERT_EQ(bad.at(x, y)[c], good.at(x, y)[c]) << x << "," << y;
+    fs::remove_all(d);
+}
+
+// Found by fuzz_ply_reader (tests/fuzz): a PLY element without properties
+// and a huge count makes PlyReader::skip_element loop `count` times without
+// consuming a byte, so this 180-byte file never finishes loading. Expected: a
+// MeshFileError (count larger than the file can hold), at once.
+TEST(MeshFiles, PlyElementWithoutPropertiesAndHugeCountIsRejectedQuickly) {
+    GTEST_SKIP() << "known bug: engine/scene/ply_reader.cpp skip_element spins on 'element junk 999999999999999' "
+                    "with no properties (reproducer tests/data/fuzz/reproducers/ply_empty_element_hang.ply)";
+    const fs::path d = temp_dir();
+    fs::copy_file(fs::path(TESSERA_TEST_DATA_DIR) / "fuzz/reproducers/ply_empty_element_hang.ply", d / "hang.ply");
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_THROW(tessera::scene::parse_scene(scene_with("hang.ply"), d), tessera::scene::SceneError);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
     fs::remove_all(d);
 }
 
