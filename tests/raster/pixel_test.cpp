@@ -64,6 +64,16 @@ TEST(Pixel, DepthTestOffNeitherReadsNorWrites) {
 
 std::uint8_t unorm8(float v) { return std::uint8_t(std::nearbyint(std::min(std::max(v, 0.0f), 1.0f) * 255.0f)); }
 
+// llvmpipe's alpha blend on 8-bit values, written out independently: x*y/255
+// rounded as (t + t/256 + 128) / 256 (integer division) per product.
+int llvmpipe_mul8(int x, int y) {
+    const int t = x * y;
+    return (t + t / 256 + 128) / 256;
+}
+std::uint8_t llvmpipe_alpha_blend(std::uint8_t s, std::uint8_t a, std::uint8_t d) {
+    return std::uint8_t(std::min(255, llvmpipe_mul8(s, a) + llvmpipe_mul8(d, 255 - a)));
+}
+
 TEST(Pixel, BlendModes) {
     const glm::vec4 src{0.3f, 0.61f, 0.9f, 0.35f};
     const std::uint8_t dst[4] = {200, 100, 17, 255};
@@ -83,13 +93,16 @@ TEST(Pixel, BlendModes) {
             const Rgba p = pixel(fb, 11, 4);
             const std::uint8_t got[4] = {p.r, p.g, p.b, p.a};
             for (int k = 0; k < 4; ++k) {
-                const float s_k = src[k], d_k = float(dst[k]) / 255.0f, a = src[3];
+                const float s_k = src[k];
                 std::uint8_t want = unorm8(s_k);
-                if (mode == BlendMode::Alpha) want = unorm8(s_k * a + d_k * (1 - a));
+                if (mode == BlendMode::Alpha) want = llvmpipe_alpha_blend(unorm8(s_k), unorm8(src[3]), dst[k]);
                 if (mode == BlendMode::Add) want = std::uint8_t(std::min(255, unorm8(s_k) + dst[k]));
                 EXPECT_EQ(got[k], want) << "mode " << int(mode) << " channel " << k;
             }
         }
+    EXPECT_EQ(llvmpipe_alpha_blend(255, 255, 0), 255);
+    EXPECT_EQ(llvmpipe_alpha_blend(0, 0, 255), 255);
+    EXPECT_EQ(llvmpipe_alpha_blend(128, 128, 128), 128);
     EXPECT_EQ(unorm8(0.3f), 76);  // pipeline.md 6's example, through the engine below
     VertexSoup s;
     quad(s, 0.5f, {0.3f, 0.3f, 0.3f, 1});
@@ -98,6 +111,36 @@ TEST(Pixel, BlendModes) {
     Framebuffer fb(kS, kS);
     render(fb, d);
     EXPECT_EQ(pixel(fb, 0, 0).r, 76);
+}
+
+TEST(Pixel, AlphaBlendIsLlvmpipesEightBitFormula) {
+    const int values[] = {0, 1, 2, 37, 63, 64, 100, 127, 128, 129, 191, 200, 254, 255};
+    for (SimdLevel level : supported_levels())
+        for (int s8 : values)
+            for (int a8 : values)
+                for (int d8 : values) {
+                    const int src[4] = {s8, 255 - s8, s8 / 2, a8};
+                    const int dst[4] = {d8, 255 - d8, d8 / 3, 255 - d8 / 2};
+                    VertexSoup s;
+                    quad(s, 0.5f, {src[0] / 255.0f, src[1] / 255.0f, src[2] / 255.0f, src[3] / 255.0f});
+                    std::vector<TestDraw> d(1);
+                    d[0].verts = &s;
+                    d[0].setup.blend = BlendMode::Alpha;
+                    d[0].setup.shade_model = ShadeModel::Flat;
+                    Framebuffer fb(9, 3);  // a partial 8-pixel group at the right edge too
+                    RenderOptions o;
+                    o.level = level;
+                    for (int k = 0; k < 4; ++k) o.clear.color[k] = std::uint8_t(dst[k]);
+                    render(fb, d, o);
+                    for (int x : {0, 8}) {
+                        const Rgba p = pixel(fb, x, 1);
+                        const std::uint8_t got[4] = {p.r, p.g, p.b, p.a};
+                        for (int k = 0; k < 4; ++k)
+                            ASSERT_EQ(got[k], llvmpipe_alpha_blend(std::uint8_t(src[k]), std::uint8_t(a8),
+                                                                   std::uint8_t(dst[k])))
+                                << "s " << src[k] << " a " << a8 << " d " << dst[k] << " level " << int(level);
+                    }
+                }
 }
 
 TEST(Pixel, FlatShadingUsesTheProvokingVertex) {

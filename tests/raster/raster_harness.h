@@ -68,6 +68,7 @@ struct RenderOptions {
     SimdLevel level = SimdLevel::Auto;
     std::size_t chunk_triangles = 5;  // small, to exercise many chunks
     bool reverse_tiles = false;
+    bool generic_kernels = false;  // DeviceOptions::generic_kernels
     detail::ClearState clear{true, {0, 0, 0, 0}, 1.0f};
 };
 
@@ -94,7 +95,8 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
     }
     const int tiles = bins.tiles_x() * bins.tiles_y();
     for (int i = 0; i < tiles; ++i)
-        detail::rasterize_tile(bins, o.reverse_tiles ? tiles - 1 - i : i, o.clear, fb, o.level, stats);
+        detail::rasterize_tile(bins, o.reverse_tiles ? tiles - 1 - i : i, o.clear, fb, o.level, stats,
+                               o.generic_kernels);
     return stats;
 }
 

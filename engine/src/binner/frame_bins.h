@@ -9,11 +9,13 @@
 // Memory of a frame of N set-up triangles (records; a clipped triangle may
 // give several) touching E (tile, triangle) pairs in total, over R
 // (chunk, tile) pairs and T tiles, all kept and reused by later frames:
-//   N * sizeof(TriangleRecord)  (280 bytes: 3 edges of 16, pixel box 16,
-//                                plane origin 16, flags 8, 6 planes of 32)
+//   N * sizeof(TriangleRecord)  (288 bytes: 3 edges of 16, pixel box 16,
+//                                plane origin 16, flags 8, block mask 8,
+//                                6 planes of 32)
 // + E * 8 bytes                (one uint64 bin entry: tile << 32 | record)
 // + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
-// A typical small triangle touches one tile: about 290 bytes per triangle.
+// A typical small triangle touches one tile: about 300 bytes per triangle;
+// one that covers no pixel center gets no record.
 // setup_chunk allocates nothing once the chunks' vectors have grown to the
 // frame's size (they are cleared, never shrunk).
 #pragma once
@@ -82,8 +84,9 @@ struct ClearState {
 
 // Draws every triangle binned for `tile` into `fb` (clearing the tile first
 // if asked). Tiles may be rasterized concurrently (they touch disjoint
-// pixels). Adds pixels_shaded to stats. `level` selects the kernels.
+// pixels). Adds pixels_shaded to stats. `level` selects the kernels;
+// generic_kernels forces the unspecialized one (DeviceOptions).
 void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb,
-                    SimdLevel level, FrameStats& stats);
+                    SimdLevel level, FrameStats& stats, bool generic_kernels = false);
 
 }  // namespace tessera::detail

@@ -50,6 +50,8 @@ struct Lanes {
     static I ior(I a, I b) { return _mm256_or_si256(a, b); }
     static I iand(I a, I b) { return _mm256_and_si256(a, b); }
     static I imin(I a, I b) { return _mm256_min_epi32(a, b); }
+    static I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
+    static I isub(I a, I b) { return _mm256_sub_epi32(a, b); }
     template <int k> static I shl(I a) { return _mm256_slli_epi32(a, k); }
     template <int k> static I shr(I a) { return _mm256_srli_epi32(a, k); }
     static I iselect(I m, I a, I b) { return _mm256_blendv_epi8(b, a, m); }
@@ -105,6 +107,8 @@ struct Lanes {
     static I ior(I a, I b) { return _mm_or_si128(a, b); }
     static I iand(I a, I b) { return _mm_and_si128(a, b); }
     static I imin(I a, I b) { return _mm_min_epi32(a, b); }
+    static I imul(I a, I b) { return _mm_mullo_epi32(a, b); }
+    static I isub(I a, I b) { return _mm_sub_epi32(a, b); }
     template <int k> static I shl(I a) { return _mm_slli_epi32(a, k); }
     template <int k> static I shr(I a) { return _mm_srli_epi32(a, k); }
     static I iselect(I m, I a, I b) { return _mm_blendv_epi8(b, a, m); }
@@ -162,6 +166,8 @@ struct Lanes {
     static I ior(I a, I b) { return a | b; }
     static I iand(I a, I b) { return a & b; }
     static I imin(I a, I b) { return a < b ? a : b; }
+    static I imul(I a, I b) { return std::int32_t(std::uint32_t(a) * std::uint32_t(b)); }
+    static I isub(I a, I b) { return std::int32_t(std::uint32_t(a) - std::uint32_t(b)); }
     template <int k> static I shl(I a) { return std::int32_t(std::uint32_t(a) << k); }
     template <int k> static I shr(I a) { return std::int32_t(std::uint32_t(a) >> k); }
     static I iselect(I m, I a, I b) { return m ? a : b; }

@@ -2,16 +2,60 @@
 
 namespace tessera::detail {
 
-DrawTrianglesFn select_draw_triangles(SimdLevel level, const PixelState& ps) {
+PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
+    PixelState ps;
+    ps.smooth = d.shade_model == ShadeModel::Smooth;
+    ps.depth_test = d.depth_test && has_depth_buffer;  // no depth buffer: the test always passes, nothing is written
+    ps.depth_write = d.depth_write;
+    ps.depth_func = d.depth_func;
+    ps.blend = d.blend;
+    return ps;
+}
+
+KernelVariant kernel_variant(const PixelState& ps, bool generic) {
+    KernelVariant v;
+    if (generic) {
+        v.generic = true;
+        return v;
+    }
+    v.smooth = ps.smooth;
+    v.blend = ps.blend;
+    if (!ps.depth_test) v.depth = DepthVariant::Off;
+    else if (ps.depth_write && ps.depth_func == CompareFunc::Less) v.depth = DepthVariant::LessWrite;
+    else if (ps.depth_write && ps.depth_func == CompareFunc::LEqual) v.depth = DepthVariant::LEqualWrite;
+    else v.depth = DepthVariant::Runtime;
+    return v;
+}
+
+std::string raster_kernel_name(const PixelState& ps, bool generic) {
+    const KernelVariant v = kernel_variant(ps, generic);
+    if (v.generic) return "raster=generic";
+    std::string s = v.smooth ? "raster=smooth" : "raster=flat";
+    switch (v.depth) {
+        case DepthVariant::Off: s += "/depth_off"; break;
+        case DepthVariant::LessWrite: s += "/depth_less_write"; break;
+        case DepthVariant::LEqualWrite: s += "/depth_lequal_write"; break;
+        case DepthVariant::Runtime: s += "/depth_runtime"; break;
+    }
+    switch (v.blend) {
+        case BlendMode::None: s += "/blend_none"; break;
+        case BlendMode::Alpha: s += "/blend_alpha"; break;
+        case BlendMode::Add: s += "/blend_add"; break;
+    }
+    return s;
+}
+
+DrawTrianglesFn select_draw_triangles(SimdLevel level, const PixelState& ps, bool generic) {
+    const KernelVariant v = kernel_variant(ps, generic);
     if (level == SimdLevel::Auto) level = detect_simd_level();
     switch (level) {
-        case SimdLevel::AVX512: return isa_avx512::select_draw_triangles(ps);
-        case SimdLevel::AVX2: return isa_avx2::select_draw_triangles(ps);
-        case SimdLevel::SSE4: return isa_sse4::select_draw_triangles(ps);
+        case SimdLevel::AVX512: return isa_avx512::select_draw_triangles(v);
+        case SimdLevel::AVX2: return isa_avx2::select_draw_triangles(v);
+        case SimdLevel::SSE4: return isa_sse4::select_draw_triangles(v);
         case SimdLevel::Scalar:
         case SimdLevel::Auto: break;
     }
-    return isa_scalar::select_draw_triangles(ps);
+    return isa_scalar::select_draw_triangles(v);
 }
 
 }  // namespace tessera::detail

@@ -6,11 +6,12 @@
 // classified by their corners (outside / fully covered / partial); partial
 // blocks get an exact per-pixel coverage mask; covered pixels go through the
 // depth test, perspective-correct color, blending and the RGBA8 store. All
-// arithmetic is the same IEEE float sequence at every level, so the levels
-// give identical bytes.
+// arithmetic is the same IEEE float and integer sequence at every level, so
+// the levels give identical bytes.
 #pragma once
 
 #include "core/isa.h"
+#include "setup/draw_setup.h"
 #include "setup/triangle_record.h"
 
 #include <tessera/device.h>
@@ -18,10 +19,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace tessera::detail {
 
-// What a draw's pixels do; kernels are specialized on smooth/blend/depth_test.
+// What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
     bool depth_test = true;  // false: no depth read or write (also without a depth buffer)
@@ -30,6 +32,24 @@ struct PixelState {
     BlendMode blend = BlendMode::None;
 };
 
+PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
+
+// The state a kernel is compiled for (its template argument). The depth
+// variants cover the common cases; others read func and mask at run time.
+// `generic` reads everything from PixelState at run time
+// (DeviceOptions::generic_kernels).
+enum class DepthVariant : std::uint8_t { Off, LessWrite, LEqualWrite, Runtime };
+struct KernelVariant {
+    bool generic = false;
+    bool smooth = true;
+    BlendMode blend = BlendMode::None;
+    DepthVariant depth = DepthVariant::LessWrite;
+};
+
+KernelVariant kernel_variant(const PixelState& ps, bool generic);
+// "raster=smooth/depth_less_write/blend_none", or "raster=generic".
+std::string raster_kernel_name(const PixelState& ps, bool generic);
+
 // The pixels of one tile: [x0, x1) x [y0, y1), rows bottom first.
 struct TileTarget {
     std::uint8_t* color = nullptr;  // row 0 of the framebuffer
@@ -37,6 +57,11 @@ struct TileTarget {
     float* depth = nullptr;         // row 0, or null
     std::size_t depth_stride = 0;   // floats
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    // Early depth rejection: an upper bound of the stored depth of every 8x8
+    // block of the tile (row-major, block_zmax_stride per row, block (0, 0)
+    // at (x0, y0)); kernels read and maintain it. Null: no early rejection.
+    float* block_zmax = nullptr;
+    int block_zmax_stride = 0;
 };
 
 // Draws records[entries[i] & 0xffffffff] for i in [0, count), in order.
@@ -46,12 +71,12 @@ using DrawTrianglesFn = std::uint64_t (*)(const TriangleRecord* records, const s
 
 #define TESSERA_DECLARE_RASTER_KERNELS(ns) \
     namespace ns {                         \
-    DrawTrianglesFn select_draw_triangles(const PixelState& ps); \
+    DrawTrianglesFn select_draw_triangles(const KernelVariant& v); \
     }
 TESSERA_FOR_EACH_ISA(TESSERA_DECLARE_RASTER_KERNELS)
 #undef TESSERA_DECLARE_RASTER_KERNELS
 
 // level Auto picks the best the CPU supports.
-DrawTrianglesFn select_draw_triangles(SimdLevel level, const PixelState& ps);
+DrawTrianglesFn select_draw_triangles(SimdLevel level, const PixelState& ps, bool generic = false);
 
 }  // namespace tessera::detail

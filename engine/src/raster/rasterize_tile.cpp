@@ -2,25 +2,17 @@
 // submission order through the kernels chosen per draw state.
 #include "binner/frame_bins_impl.h"
 #include "raster/raster_kernels.h"
+#include "setup/raster_limits.h"
 
 #include <tessera/framebuffer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace tessera::detail {
 
 namespace {
-
-PixelState pixel_state(const DrawSetup& d, bool has_depth) {
-    PixelState ps;
-    ps.smooth = d.shade_model == ShadeModel::Smooth;
-    ps.depth_test = d.depth_test && has_depth;  // no depth buffer: the test always passes, nothing is written
-    ps.depth_write = d.depth_write;
-    ps.depth_func = d.depth_func;
-    ps.blend = d.blend;
-    return ps;
-}
 
 void clear_tile(const ClearState& clear, const TileTarget& tt) {
     std::uint32_t pixel;
@@ -38,7 +30,7 @@ void clear_tile(const ClearState& clear, const TileTarget& tt) {
 }  // namespace
 
 void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb, SimdLevel level,
-                    FrameStats& stats) {
+                    FrameStats& stats, bool generic_kernels) {
     bins.finish_binning();
     const FrameBins::Impl& im = bins.impl();
     const int size = 1 << im.tile_shift;
@@ -53,6 +45,18 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
     tt.y1 = std::min(tt.y0 + size, std::min(fb.height(), im.target.height));
     if (clear.clear) clear_tile(clear, tt);
 
+    // Early depth rejection per 8x8 block: the stored depth is at most the
+    // clear depth after a clear, unknown (caller's memory) otherwise.
+    constexpr int kBlocksPerRow = kMaxTileSize / int(kBlockSize);
+    float block_zmax[kBlocksPerRow * kBlocksPerRow];
+    if (tt.depth) {
+        const int bw = (tt.x1 - tt.x0 + int(kBlockSize) - 1) / int(kBlockSize);
+        const int bh = (tt.y1 - tt.y0 + int(kBlockSize) - 1) / int(kBlockSize);
+        std::fill(block_zmax, block_zmax + bw * bh, clear.clear ? clear.depth : INFINITY);
+        tt.block_zmax = block_zmax;
+        tt.block_zmax_stride = bw;
+    }
+
     std::uint64_t written = 0;
     const std::size_t t = static_cast<std::size_t>(tile);
     const DrawSetup* last_draw = nullptr;
@@ -63,8 +67,8 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
         const BinChunk& chunk = *im.chunk_pool[run.chunk];
         if (chunk.draw != last_draw) {  // consecutive chunks usually share a draw
             last_draw = chunk.draw;
-            ps = pixel_state(*chunk.draw, tt.depth != nullptr);
-            draw = select_draw_triangles(level, ps);
+            ps = pixel_state_of(*chunk.draw, tt.depth != nullptr);
+            draw = select_draw_triangles(level, ps, generic_kernels);
         }
         written += draw(chunk.records.data(), chunk.entries.data() + run.begin, run.end - run.begin, ps, tt);
     }

@@ -7,11 +7,14 @@
 // straddling. A block with straddling edges gets an exact coverage mask: in
 // 32-bit lanes when the triangle's edges are short enough (raster_limits.h),
 // else in scalar 64-bit. Covered pixels are shaded a row at a time.
+#include "raster/pixel_shading.h"
 #include "raster/raster_kernels.h"
-#include "raster/pixel_lanes.h"
 #include "setup/raster_limits.h"
+#include "setup/triangle_setup.h"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 // The same float operation sequence at every level: no fused multiply-add.
@@ -26,7 +29,6 @@ namespace tessera::detail::TESSERA_ISA_NS {
 namespace {
 
 using L = Lanes;
-constexpr int kB = int(kBlockSize);  // 8
 constexpr std::uint64_t kAllPixels = ~std::uint64_t(0);
 
 // Bits of the block's columns [c0, c1) in every row [r0, r1).
@@ -83,87 +85,11 @@ std::uint64_t coverage_32(const TriangleRecord& t, unsigned edges, const std::in
     return ~outside;
 }
 
-// Plane values at a block's first pixel (triangle_record.h).
-struct BlockValues {
-    float z, q, color[4];
-};
-
-// (v + fdy * r) + fdx * c: the in-block step, the same at every level.
-inline L::F plane_at(float v, const AttributePlane& p, L::F fr, L::F fc) {
-    return L::add(L::add(L::fsplat(v), L::mul(L::fsplat(p.fdy), fr)), L::mul(L::fsplat(p.fdx), fc));
-}
-
-// Shades the pixels `bits` (bit c = column c) of row r of a block.
-template <bool Smooth, BlendMode Blend, bool DepthTest>
-std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const BlockValues& bv, std::uint32_t* color,
-                        float* depth, int r, unsigned bits) {
-    std::uint64_t written = 0;
-    const L::F fr = L::fsplat(float(r));
-    for (int g = 0; g < kB / L::N; ++g) {
-        const unsigned lane_bits = (bits >> (g * L::N)) & ((1u << L::N) - 1u);
-        if (!lane_bits) continue;
-        const int o = g * L::N;
-        const L::F fc = L::add(L::fsplat(float(o)), L::iota());
-        L::I live = L::from_bits(lane_bits);
-        if constexpr (DepthTest) {
-            // pipeline.md 6: z_w linear in window space; clamped to the depth range.
-            L::F z = plane_at(bv.z, t.z, fr, fc);
-            z = L::clamp01(z);
-            const L::F d = L::fload(depth + o);
-            live = L::iand(live, L::compare(ps.depth_func, z, d));
-            if (!L::sign_bits(live)) continue;
-            if (ps.depth_write) L::fstore(depth + o, L::fselect(live, z, d));
-        }
-        L::F c[4];
-        if constexpr (Smooth) {
-            // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
-            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bv.q, t.q, fr, fc));
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::mul(plane_at(bv.color[k], t.color[k], fr, fc), inv_q));
-        } else {
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bv.color[k]));
-        }
-        const L::I dst = L::iload(color + o);
-        const L::I byte_mask = L::isplat(255);
-        const L::F scale = L::fsplat(255.0f);
-        L::I channel[4];
-        if constexpr (Blend == BlendMode::Alpha) {
-            // src * a_s + dst * (1 - a_s), dst = stored / 255, for all four channels.
-            const L::F a = c[3];
-            const L::F one_minus_a = L::sub(L::fsplat(1.0f), a);
-            const L::I d[4] = {L::iand(dst, byte_mask), L::iand(L::shr<8>(dst), byte_mask),
-                               L::iand(L::shr<16>(dst), byte_mask), L::shr<24>(dst)};
-            for (int k = 0; k < 4; ++k) {
-                const L::F dk = L::div(L::to_float(d[k]), scale);
-                const L::F v = L::clamp01(L::add(L::mul(c[k], a), L::mul(dk, one_minus_a)));
-                channel[k] = L::round_to_int(L::mul(v, scale));
-            }
-        } else if constexpr (Blend == BlendMode::Add) {
-            // Saturating add of the RGBA8 source to the stored value.
-            const L::I d[4] = {L::iand(dst, byte_mask), L::iand(L::shr<8>(dst), byte_mask),
-                               L::iand(L::shr<16>(dst), byte_mask), L::shr<24>(dst)};
-            for (int k = 0; k < 4; ++k)
-                channel[k] = L::imin(L::iadd(L::round_to_int(L::mul(c[k], scale)), d[k]), byte_mask);
-        } else {
-            // clamp(c, 0, 1) * 255 rounded to nearest even (pipeline.md 6).
-            for (int k = 0; k < 4; ++k) channel[k] = L::round_to_int(L::mul(c[k], scale));
-        }
-        const L::I packed = L::ior(L::ior(channel[0], L::shl<8>(channel[1])),
-                                   L::ior(L::shl<16>(channel[2]), L::shl<24>(channel[3])));
-        L::istore(color + o, L::iselect(live, packed, dst));
-        written += unsigned(std::popcount(L::sign_bits(live)));
-    }
-    return written;
-}
-
-template <bool Smooth, BlendMode Blend, bool DepthTest>
+template <KernelVariant V>
 std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt, int bx, int by,
-                          std::uint64_t mask) {
-    const double dx = double(bx) - t.origin_x, dy = double(by) - t.origin_y;
-    const auto at = [dx, dy](const AttributePlane& p) { return float(p.v0 + p.ddx * dx + p.ddy * dy); };
-    BlockValues bv;
-    bv.z = DepthTest ? at(t.z) : 0.0f;
-    bv.q = Smooth ? at(t.q) : 1.0f;
-    for (int k = 0; k < 4; ++k) bv.color[k] = Smooth ? at(t.color[k]) : float(t.color[k].v0);
+                          std::uint64_t mask, const BlockValues& bv) {
+    using S = State<V>;
+    const bool depth_test = S::depth_test(ps);
     std::uint64_t written = 0;
     const bool full_width = bx + kB <= tt.x1;
     for (int r = 0; r < kB && mask; ++r, mask >>= 8) {
@@ -171,9 +97,9 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
         if (!bits) continue;
         const int y = by + r;
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
-        float* depth = DepthTest ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
+        float* depth = depth_test ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<Smooth, Blend, DepthTest>(t, ps, bv, color, depth, r, bits);
+            written += shade_row<V>(t, ps, bv, color, depth, r, bits);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -183,27 +109,106 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
         float depth_copy[kB] = {};
         for (int i = 0; i < n; ++i) {
             color_copy[i] = color[i];
-            if (DepthTest) depth_copy[i] = depth[i];
+            if (depth_test) depth_copy[i] = depth[i];
         }
-        written += shade_row<Smooth, Blend, DepthTest>(t, ps, bv, color_copy, depth_copy, r, bits);
+        written += shade_row<V>(t, ps, bv, color_copy, depth_copy, r, bits);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
-            if (DepthTest) depth[i] = depth_copy[i];
+            if (depth_test) depth[i] = depth_copy[i];
         }
     }
     return written;
 }
 
-template <bool Smooth, BlendMode Blend, bool DepthTest>
+// Bounds of the triangle's clamped depth over the pixels of an 8x8 block, as
+// the kernel computes it in float: the double plane bounds widened by a
+// relative margin far above the float rounding of plane_at (a few 2^-24).
+struct DepthBounds {
+    float lo, hi;
+};
+inline DepthBounds block_depth_bounds(const AttributePlane& z, double at, double step) {
+    const double sx = z.ddx * (kB - 1), sy = z.ddy * (kB - 1);
+    const double margin = 1e-6 * (std::abs(at) + std::abs(sx) + std::abs(sy)) + 1e-30;
+    const double lo = at + std::min(sx, 0.0) + std::min(sy, 0.0) - margin - step;
+    const double hi = at + std::max(sx, 0.0) + std::max(sy, 0.0) + margin + step;
+    return DepthBounds{float(std::clamp(lo, 0.0, 1.0)), float(std::clamp(hi, 0.0, 1.0))};
+}
+
+// Hierarchical depth (TileTarget::block_zmax): true if no pixel of the block
+// can pass the test. `zmax` bounds the stored depth of the block from above.
+inline bool block_occluded(CompareFunc f, float lo, float zmax) {
+    if (f == CompareFunc::Less) return lo >= zmax;
+    if (f == CompareFunc::LEqual) return lo > zmax;
+    return false;
+}
+
+// Keeps zmax an upper bound after the block's pixels were drawn: Less and
+// LEqual only lower the stored depth (and a fully written block is at most
+// the triangle's bound), Equal keeps it, the others may raise it.
+inline void update_zmax(CompareFunc f, bool write, bool all_written, float hi, float& zmax) {
+    if (!write || f == CompareFunc::Never || f == CompareFunc::Equal) return;
+    if (f == CompareFunc::Less || f == CompareFunc::LEqual) {
+        if (all_written && hi < zmax) zmax = hi;
+        return;
+    }
+    zmax = INFINITY;
+}
+
+// Values of the triangle's planes at pixel (bx, by) (triangle_record.h).
+template <KernelVariant V>
+BlockValues block_values(const TriangleRecord& t, const PixelState& ps, int bx, int by, double& z_at) {
+    using S = State<V>;
+    const double dx = double(bx) - t.origin_x, dy = double(by) - t.origin_y;
+    const auto at = [dx, dy](const AttributePlane& p) { return p.v0 + p.ddx * dx + p.ddy * dy; };
+    const bool smooth = S::smooth(ps);
+    BlockValues bv;
+    z_at = S::depth_test(ps) ? at(t.z) : 0.0;
+    bv.z = float(z_at);
+    bv.q = smooth ? float(at(t.q)) : 1.0f;
+    for (int k = 0; k < 4; ++k) bv.color[k] = smooth ? float(at(t.color[k])) : float(t.color[k].v0);
+    return bv;
+}
+
+// A triangle whose coverage setup already decided (kTriangleBlockMask): one
+// block, no edge test. Its block lies in the tile that it is binned to.
+template <KernelVariant V>
+std::uint64_t draw_block_triangle(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt) {
+    using S = State<V>;
+    const int bx = t.x0 & ~(kB - 1), by = t.y0 & ~(kB - 1);
+    if (bx < tt.x0 || bx >= tt.x1 || by < tt.y0 || by >= tt.y1) return 0;
+    double z_at;
+    const BlockValues bv = block_values<V>(t, ps, bx, by, z_at);
+    float* zmax = S::depth_test(ps) && tt.block_zmax
+                      ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
+                      : nullptr;
+    DepthBounds zb{0.0f, 1.0f};
+    if (zmax) {
+        zb = block_depth_bounds(t.z, z_at, std::abs(double(bv.z) - z_at));
+        if (block_occluded(S::depth_func(ps), zb.lo, *zmax)) return 0;
+    }
+    const std::uint64_t n = shade_block<V>(t, ps, tt, bx, by, t.block_mask, bv);
+    if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, zb.hi, *zmax);
+    return n;
+}
+
+template <KernelVariant V>
 std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt) {
+    using S = State<V>;
+    if (t.flags & kTriangleBlockMask) return draw_block_triangle<V>(t, ps, tt);
     const int x0 = t.x0 > tt.x0 ? t.x0 : tt.x0, x1 = t.x1 < tt.x1 ? t.x1 : tt.x1;
     const int y0 = t.y0 > tt.y0 ? t.y0 : tt.y0, y1 = t.y1 < tt.y1 ? t.y1 : tt.y1;
     if (x0 >= x1 || y0 >= y1) return 0;
     const int bx0 = x0 & ~(kB - 1), by0 = y0 & ~(kB - 1);
     const bool small = (t.flags & kTriangleSmallEdges) != 0;
+    const bool depth_test = S::depth_test(ps);
+    const CompareFunc depth_func = S::depth_func(ps);
+    float* const zmax_grid = depth_test ? tt.block_zmax : nullptr;
 
     // Edge values at pixel (bx0, by0) and their steps per pixel and per block.
+    // Trivial accept: when the box's corner that minimizes an edge is inside
+    // it, no block of the box straddles that edge.
     std::int64_t row_start[3], step_x[3], step_y[3], corner_max[3], corner_min[3];
+    unsigned box_straddles = 0;
     for (int i = 0; i < 3; ++i) {
         const EdgeFunction& e = t.edge[i];
         row_start[i] = std::int64_t(e.a) * (std::int64_t(bx0) * kSubpixelOne) +
@@ -213,6 +218,8 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
         const std::int64_t span_x = step_x[i] * (kB - 1), span_y = step_y[i] * (kB - 1);
         corner_max[i] = (span_x > 0 ? span_x : 0) + (span_y > 0 ? span_y : 0);
         corner_min[i] = (span_x < 0 ? span_x : 0) + (span_y < 0 ? span_y : 0);
+        const std::int64_t mx = e.a < 0 ? x1 - 1 : x0, my = e.b < 0 ? y1 - 1 : y0;
+        if (edge_at(e, mx * kSubpixelOne, my * kSubpixelOne) < 0) box_straddles |= 1u << i;
     }
 
     std::uint64_t written = 0;
@@ -222,15 +229,37 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
         for (int bx = bx0; bx < x1; bx += kB) {
             unsigned straddling = 0;
             bool outside = false;
-            for (int i = 0; i < 3; ++i) {
-                if (e0[i] + corner_max[i] < 0) outside = true;
-                else if (e0[i] + corner_min[i] < 0) straddling |= 1u << i;
+            if (box_straddles) {
+                for (int i = 0; i < 3; ++i) {
+                    if (!(box_straddles & (1u << i))) continue;
+                    if (e0[i] + corner_max[i] < 0) outside = true;
+                    else if (e0[i] + corner_min[i] < 0) straddling |= 1u << i;
+                }
             }
             if (!outside) {
                 const int c0 = x0 > bx ? x0 - bx : 0, c1 = x1 - bx < kB ? x1 - bx : kB;
-                std::uint64_t mask = (c0 == 0 && c1 == kB && r0 == 0 && r1 == kB) ? kAllPixels : rect_mask(c0, c1, r0, r1);
+                const bool full_rect = c0 == 0 && c1 == kB && r0 == 0 && r1 == kB;
+                std::uint64_t mask = full_rect ? kAllPixels : rect_mask(c0, c1, r0, r1);
                 if (straddling) mask &= small ? coverage_32(t, straddling, e0) : coverage_64(t, straddling, e0);
-                if (mask) written += shade_block<Smooth, Blend, DepthTest>(t, ps, tt, bx, by, mask);
+                if (mask) {
+                    double z_at;
+                    const BlockValues bv = block_values<V>(t, ps, bx, by, z_at);
+                    float* zmax = zmax_grid ? zmax_grid + ((by - tt.y0) >> 3) * tt.block_zmax_stride +
+                                                  ((bx - tt.x0) >> 3)
+                                            : nullptr;
+                    DepthBounds zb{0.0f, 1.0f};
+                    if (zmax) {
+                        // The float rounding of bv.z itself is part of the margin.
+                        zb = block_depth_bounds(t.z, z_at, std::abs(double(bv.z) - z_at));
+                        if (block_occluded(depth_func, zb.lo, *zmax)) {
+                            for (int i = 0; i < 3; ++i) e0[i] += step_x[i] * kB;
+                            continue;
+                        }
+                    }
+                    const std::uint64_t n = shade_block<V>(t, ps, tt, bx, by, mask, bv);
+                    written += n;
+                    if (zmax) update_zmax(depth_func, S::depth_write(ps), n == 64, zb.hi, *zmax);
+                }
             }
             for (int i = 0; i < 3; ++i) e0[i] += step_x[i] * kB;
         }
@@ -239,34 +268,42 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
     return written;
 }
 
-template <bool Smooth, BlendMode Blend, bool DepthTest>
+template <KernelVariant V>
 std::uint64_t draw_triangles(const TriangleRecord* records, const std::uint64_t* entries, std::size_t count,
                              const PixelState& ps, const TileTarget& tt) {
     std::uint64_t written = 0;
-    for (std::size_t i = 0; i < count; ++i)
-        written += draw_triangle<Smooth, Blend, DepthTest>(records[entries[i] & 0xffffffffu], ps, tt);
+    for (std::size_t i = 0; i < count; ++i) written += draw_triangle<V>(records[entries[i] & 0xffffffffu], ps, tt);
     return written;
 }
 
 template <bool Smooth, BlendMode Blend>
-DrawTrianglesFn select_depth(const PixelState& ps) {
-    return ps.depth_test ? &draw_triangles<Smooth, Blend, true> : &draw_triangles<Smooth, Blend, false>;
+DrawTrianglesFn select_depth(DepthVariant d) {
+    switch (d) {
+        case DepthVariant::Off: return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::Off}>;
+        case DepthVariant::LessWrite:
+            return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::LessWrite}>;
+        case DepthVariant::LEqualWrite:
+            return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::LEqualWrite}>;
+        case DepthVariant::Runtime: break;
+    }
+    return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::Runtime}>;
 }
 
 template <bool Smooth>
-DrawTrianglesFn select_blend(const PixelState& ps) {
-    switch (ps.blend) {
-        case BlendMode::Alpha: return select_depth<Smooth, BlendMode::Alpha>(ps);
-        case BlendMode::Add: return select_depth<Smooth, BlendMode::Add>(ps);
+DrawTrianglesFn select_blend(const KernelVariant& v) {
+    switch (v.blend) {
+        case BlendMode::Alpha: return select_depth<Smooth, BlendMode::Alpha>(v.depth);
+        case BlendMode::Add: return select_depth<Smooth, BlendMode::Add>(v.depth);
         case BlendMode::None: break;
     }
-    return select_depth<Smooth, BlendMode::None>(ps);
+    return select_depth<Smooth, BlendMode::None>(v.depth);
 }
 
 }  // namespace
 
-DrawTrianglesFn select_draw_triangles(const PixelState& ps) {
-    return ps.smooth ? select_blend<true>(ps) : select_blend<false>(ps);
+DrawTrianglesFn select_draw_triangles(const KernelVariant& v) {
+    if (v.generic) return &draw_triangles<KernelVariant{true, true, BlendMode::None, DepthVariant::Runtime}>;
+    return v.smooth ? select_blend<true>(v) : select_blend<false>(v);
 }
 
 }  // namespace tessera::detail::TESSERA_ISA_NS

@@ -30,6 +30,9 @@ struct AttributePlane {
 
 enum TriangleFlags : std::uint32_t {
     kTriangleSmallEdges = 1u << 0,  // every edge has |a| + |b| <= kMaxEdgeSum32
+    // The pixel box lies in one aligned 8x8 block and block_mask is its exact
+    // coverage (decided at setup): the rasterizer tests no edge.
+    kTriangleBlockMask = 1u << 1,
 };
 
 struct TriangleRecord {
@@ -37,10 +40,11 @@ struct TriangleRecord {
     std::int32_t x0, y0, x1, y1;    // pixels whose centers may be covered: [x0, x1) x [y0, y1), in the viewport
     double origin_x, origin_y;      // the planes' origin: vertex 0, in pixels
     std::uint32_t flags;
+    std::uint64_t block_mask;       // kTriangleBlockMask: bit 8 r + c = pixel (bx + c, by + r), bx = x0 & ~7, by = y0 & ~7
     AttributePlane z;               // window depth z_w (linear in window space)
     AttributePlane q;               // w_min / w (perspective: color = (color*q) / q)
     AttributePlane color[4];        // color * q per channel; flat: v0 = color, gradients 0
 };
-static_assert(sizeof(TriangleRecord) == 280, "frame_bins.h documents the memory per triangle");
+static_assert(sizeof(TriangleRecord) == 288, "frame_bins.h documents the memory per triangle");
 
 }  // namespace tessera::detail

@@ -43,6 +43,23 @@ AttributePlane make_plane(const double px[3], const double py[3], const double v
     return AttributePlane{val[0], ddx, ddy, float(ddx), float(ddy)};
 }
 
+// Exact coverage of the pixel box (inside one aligned 8x8 block) by the
+// record's edges: bit 8 r + c is pixel (bx + c, by + r).
+std::uint64_t block_coverage(const TriangleRecord& t) {
+    const int bx = t.x0 & ~7, by = t.y0 & ~7;
+    std::uint64_t mask = 0;
+    for (int y = t.y0; y < t.y1; ++y) {
+        std::int64_t e[3];
+        for (int i = 0; i < 3; ++i)
+            e[i] = edge_at(t.edge[i], std::int64_t(t.x0) * kSubpixelOne, std::int64_t(y) * kSubpixelOne);
+        for (int x = t.x0; x < t.x1; ++x) {
+            if ((e[0] | e[1] | e[2]) >= 0) mask |= std::uint64_t(1) << (8 * (y - by) + (x - bx));
+            for (int i = 0; i < 3; ++i) e[i] += std::int64_t(t.edge[i].a) * kSubpixelOne;
+        }
+    }
+    return mask;
+}
+
 AttributePlane constant_plane(float v) { return AttributePlane{v, 0.0, 0.0, 0.0f, 0.0f}; }
 
 }  // namespace
@@ -93,6 +110,15 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
         small = small && std::int64_t(std::abs(out.edge[i].a)) + std::abs(out.edge[i].b) <= kMaxEdgeSum32;
     }
     if (small) out.flags |= kTriangleSmallEdges;
+
+    // A box inside one aligned 8x8 block (most triangles of dense meshes):
+    // coverage is decided here, once, so the rasterizer tests no edge, and a
+    // triangle that covers no pixel center costs nothing further.
+    if ((out.x0 >> 3) == ((out.x1 - 1) >> 3) && (out.y0 >> 3) == ((out.y1 - 1) >> 3)) {
+        out.block_mask = block_coverage(out);
+        if (out.block_mask == 0) return false;
+        out.flags |= kTriangleBlockMask;
+    }
 
     double px[3], py[3];
     for (int i = 0; i < 3; ++i) {

@@ -45,8 +45,9 @@ inline std::int64_t edge_at(const EdgeFunction& e, std::int64_t x, std::int64_t 
 
 // Fills `out` for the triangle v[0..2] (area2 != 0, either winding) with
 // per-vertex colors colors[i][0..3] (smooth) or the constant flat_color.
-// Returns false if no pixel center of the viewport can be covered (the
-// bounding box is empty), in which case `out` is not usable.
+// Returns false if no pixel center of the viewport is covered (the bounding
+// box is empty, or it lies in one 8x8 block and no center in it is covered),
+// in which case `out` is not usable.
 bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
                     const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out);
 

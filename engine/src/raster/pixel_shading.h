@@ -1,0 +1,129 @@
+// Per-pixel work of the tile kernels (pipeline.md 6): depth test, perspective-
+// correct color, blending and the RGBA8 store of one row of an 8x8 block.
+// Include ONLY from *.isa.cpp files (it uses TESSERA_ISA_NS's Lanes).
+#pragma once
+
+#include "raster/pixel_lanes.h"
+#include "raster/raster_kernels.h"
+#include "setup/raster_limits.h"
+
+#include <bit>
+#include <cstdint>
+
+namespace tessera::detail::TESSERA_ISA_NS {
+
+inline constexpr int kB = int(kBlockSize);  // 8
+
+// The state of kernel V: compile-time constants, or PixelState's run-time
+// values for the generic kernel and for the run-time depth variant.
+template <KernelVariant V>
+struct State {
+    static bool smooth(const PixelState& ps) {
+        if constexpr (V.generic) return ps.smooth;
+        else return V.smooth;
+    }
+    static BlendMode blend(const PixelState& ps) {
+        if constexpr (V.generic) return ps.blend;
+        else return V.blend;
+    }
+    static bool depth_test(const PixelState& ps) {
+        if constexpr (V.generic || V.depth == DepthVariant::Runtime) return ps.depth_test;
+        else return V.depth != DepthVariant::Off;
+    }
+    static CompareFunc depth_func(const PixelState& ps) {
+        if constexpr (!V.generic && V.depth == DepthVariant::LessWrite) return CompareFunc::Less;
+        else if constexpr (!V.generic && V.depth == DepthVariant::LEqualWrite) return CompareFunc::LEqual;
+        else return ps.depth_func;
+    }
+    static bool depth_write(const PixelState& ps) {
+        if constexpr (!V.generic && (V.depth == DepthVariant::LessWrite || V.depth == DepthVariant::LEqualWrite))
+            return true;
+        else return ps.depth_write;
+    }
+};
+
+// Plane values at a block's first pixel (triangle_record.h).
+struct BlockValues {
+    float z, q, color[4];
+};
+
+// (v + fdy * r) + fdx * c: the in-block step, the same at every level.
+inline Lanes::F plane_at(float v, const AttributePlane& p, Lanes::F fr, Lanes::F fc) {
+    using L = Lanes;
+    return L::add(L::add(L::fsplat(v), L::mul(L::fsplat(p.fdy), fr)), L::mul(L::fsplat(p.fdx), fc));
+}
+
+// x * y / 255 for 8-bit x, y, rounded: llvmpipe's lp_build_mul_norm for
+// 8-bit unorms, (t + (t >> 8) + 128) >> 8 with t = x * y.
+inline Lanes::I mul8(Lanes::I x, Lanes::I y) {
+    using L = Lanes;
+    const L::I t = L::imul(x, y);
+    return L::shr<8>(L::iadd(L::iadd(t, L::shr<8>(t)), L::isplat(128)));
+}
+
+// Shades the pixels `bits` (bit c = column c) of row r of a block.
+template <KernelVariant V>
+std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const BlockValues& bv, std::uint32_t* color,
+                        float* depth, int r, unsigned bits) {
+    using L = Lanes;
+    using S = State<V>;
+    std::uint64_t written = 0;
+    const L::F fr = L::fsplat(float(r));
+    for (int g = 0; g < kB / L::N; ++g) {
+        const unsigned lane_bits = (bits >> (g * L::N)) & ((1u << L::N) - 1u);
+        if (!lane_bits) continue;
+        const int o = g * L::N;
+        const L::F fc = L::add(L::fsplat(float(o)), L::iota());
+        L::I live = L::from_bits(lane_bits);
+        if (S::depth_test(ps)) {
+            // pipeline.md 6: z_w linear in window space; clamped to the depth range.
+            L::F z = plane_at(bv.z, t.z, fr, fc);
+            z = L::clamp01(z);
+            const L::F d = L::fload(depth + o);
+            live = L::iand(live, L::compare(S::depth_func(ps), z, d));
+            if (!L::sign_bits(live)) continue;
+            if (S::depth_write(ps)) L::fstore(depth + o, L::fselect(live, z, d));
+        }
+        L::F c[4];
+        if (S::smooth(ps)) {
+            // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
+            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bv.q, t.q, fr, fc));
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::mul(plane_at(bv.color[k], t.color[k], fr, fc), inv_q));
+        } else {
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bv.color[k]));
+        }
+        const L::I dst = L::iload(color + o);
+        const L::I byte_mask = L::isplat(255);
+        const L::F scale = L::fsplat(255.0f);
+        L::I channel[4];
+        // clamp(c, 0, 1) * 255 rounded to nearest even (pipeline.md 6).
+        for (int k = 0; k < 4; ++k) channel[k] = L::round_to_int(L::mul(c[k], scale));
+        const BlendMode blend = S::blend(ps);
+        if (blend != BlendMode::None) {
+            const L::I d[4] = {L::iand(dst, byte_mask), L::iand(L::shr<8>(dst), byte_mask),
+                               L::iand(L::shr<16>(dst), byte_mask), L::shr<24>(dst)};
+            if (blend == BlendMode::Alpha) {
+                // pipeline.md 6: blending works on the stored 8-bit destination.
+                // As llvmpipe (our conformance oracle) does it: source color and
+                // alpha rounded to 8 bits first, then per channel (alpha too)
+                // min(255, mul8(s, a) + mul8(d, 255 - a)), mul8 rounding each
+                // product of 8-bit values (bit-exact against llvmpipe on 16384
+                // random channels).
+                const L::I a = channel[3];
+                const L::I one_minus_a = L::isub(byte_mask, a);
+                for (int k = 0; k < 4; ++k)
+                    channel[k] = L::imin(L::iadd(mul8(channel[k], a), mul8(d[k], one_minus_a)), byte_mask);
+            } else {
+                // Saturating add of the RGBA8 source to the stored value.
+                for (int k = 0; k < 4; ++k) channel[k] = L::imin(L::iadd(channel[k], d[k]), byte_mask);
+            }
+        }
+        const L::I packed = L::ior(L::ior(channel[0], L::shl<8>(channel[1])),
+                                   L::ior(L::shl<16>(channel[2]), L::shl<24>(channel[3])));
+        L::istore(color + o, L::iselect(live, packed, dst));
+        written += unsigned(std::popcount(L::sign_bits(live)));
+    }
+    return written;
+}
+
+}  // namespace tessera::detail::TESSERA_ISA_NS
