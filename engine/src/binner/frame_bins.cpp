@@ -41,6 +41,21 @@ void bin_record(const FrameBins::Impl& im, const TriangleRecord& r, std::uint32_
     }
 }
 
+// Stable counting sort of the chunk's entries by tile (O(entries + tiles);
+// std::sort's O(E log E) comparisons were a tenth of the bunny's frame).
+void group_by_tile(BinChunk& ch, std::size_t tiles) {
+    ch.tile_cursor.assign(tiles, 0);
+    for (const std::uint64_t e : ch.unsorted) ++ch.tile_cursor[std::size_t(e >> 32)];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : ch.tile_cursor) {
+        const std::uint32_t n = c;
+        c = sum;
+        sum += n;
+    }
+    ch.entries.resize(ch.unsorted.size());
+    for (const std::uint64_t e : ch.unsorted) ch.entries[ch.tile_cursor[std::size_t(e >> 32)]++] = e;
+}
+
 }  // namespace
 
 FrameBins::FrameBins() : impl_(std::make_unique<Impl>()) {}
@@ -76,7 +91,7 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     BinChunk& ch = *im.chunk_pool[chunk];
     ch.draw = &draw;
     ch.records.clear();
-    ch.entries.clear();
+    ch.unsorted.clear();
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
     TriangleRecord pieces[kMaxTrianglesPerPrimitive];
@@ -85,11 +100,10 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
         for (int i = 0; i < n; ++i) {
             const auto index = static_cast<std::uint32_t>(ch.records.size());
             ch.records.push_back(pieces[i]);
-            bin_record(im, pieces[i], index, ch.entries);
+            bin_record(im, pieces[i], index, ch.unsorted);
         }
     }
-    // Keys are unique, so this sort is stable: per tile, records stay in order.
-    std::sort(ch.entries.begin(), ch.entries.end());
+    group_by_tile(ch, std::size_t(im.tiles_x) * std::size_t(im.tiles_y));
 }
 
 void FrameBins::Impl::finalize() {

@@ -1,7 +1,7 @@
 // FrameBins' storage (see frame_bins.h for the memory budget).
 //
 // Per chunk (filled by one task, no locks): the triangle records and the
-// (tile, record) bin entries, sorted by tile at the end of setup_chunk. After
+// (tile, record) bin entries, grouped by tile at the end of setup_chunk. After
 // setup, finalize() builds one index over all chunks: for every tile the
 // list of (chunk, entry range) runs in chunk order, so a tile replays its
 // triangles in submission order (pipeline.md 7). Everything is kept in
@@ -23,9 +23,11 @@ namespace tessera::detail {
 struct BinChunk {
     const DrawSetup* draw = nullptr;
     std::vector<TriangleRecord> records;
-    // (tile << 32) | record index; sorted after setup, which keeps the
-    // records of one tile in submission order (indices grow with it).
+    // (tile << 32) | record index; grouped by tile after setup by a stable
+    // counting sort, so the records of one tile stay in submission order.
     std::vector<std::uint64_t> entries;
+    std::vector<std::uint64_t> unsorted;     // entries in binning order (scratch)
+    std::vector<std::uint32_t> tile_cursor;  // counting sort: entries per tile, then write positions
 };
 
 // A run of entries of one chunk that belong to one tile.
