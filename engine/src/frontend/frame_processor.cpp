@@ -1,16 +1,19 @@
 #include "frontend/frame_processor.h"
 
+#include "raster/raster_kernels.h"
 #include "setup/assembly.h"
+#include "setup/draw_reject.h"
 #include "setup/draw_setup.h"
 #include "vertex/vertex_kernels.h"
 
 #include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <string>
 
 namespace tessera::detail {
 
@@ -31,7 +34,12 @@ struct DrawWork {
     std::size_t first_chunk = 0;
     std::size_t chunk_count = 0;
     std::size_t triangles = 0;
+    bool rejected = false;  // bounding box outside the view volume: not shaded, not set up
 };
+
+std::size_t vertex_blocks(const DrawWork& w) {
+    return w.rejected ? 0 : (w.verts.count + kVerticesPerBlock - 1) / kVerticesPerBlock;
+}
 
 float* alloc_floats(Arena& arena, std::size_t n) { return arena.allocate_array<float>(n); }
 
@@ -82,10 +90,21 @@ void add(FrameStats& into, const FrameStats& s) {
 
 }  // namespace
 
-FrameProcessor::FrameProcessor(SimdLevel level, int tile_size) : level_(level), tile_size_(tile_size) {}
+FrameProcessor::FrameProcessor(SimdLevel level, int tile_size, bool generic_kernels)
+    : level_(level), tile_size_(tile_size), generic_kernels_(generic_kernels) {}
 
-void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& stats) {
+FrameStats& FrameProcessor::local_stats() {
+    const int slot = tbb::this_task_arena::current_thread_index();
+    return stats_slots_[slot >= 0 && std::size_t(slot) < stats_slots_.size() ? std::size_t(slot) : 0].stats;
+}
+
+void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& stats, bool kernel_names) {
     arena_.reset();
+    // Slot 0 doubles as the fallback for a thread without an arena slot; it
+    // is only written from inside the arena, where every thread has one.
+    const std::size_t slots = std::size_t(tbb::this_task_arena::max_concurrency()) + 1;
+    if (stats_slots_.size() < slots) stats_slots_.resize(slots);
+    for (StatsSlot& s : stats_slots_) s.stats = FrameStats{};
     bins_.begin_frame(TargetInfo{target.width(), target.height(), tile_size_});
     const VertexKernels kernels = vertex_kernels_for(level_);
 
@@ -97,19 +116,35 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     for (std::size_t d = 0; d < draw_count; ++d) {
         const Draw& draw = frame.draws[d];
         DrawWork* w = new (&work[d]) DrawWork{};
-        w->uniforms = make_vertex_uniforms(draw.state);
-        w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
-        allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
         w->setup = make_draw_setup(draw, static_cast<std::uint32_t>(d));
         w->triangles = triangle_count(w->setup.primitives);
-        block_total += (draw.mesh.vertex_count + kVerticesPerBlock - 1) / kVerticesPerBlock;
+        w->rejected = draw_outside_view(draw);
+        if (w->rejected) {
+            // The same counts as if every triangle had been rejected by its outcodes.
+            ++stats.draws_rejected;
+            stats.triangles_in += w->triangles;
+            stats.triangles_clipped += w->triangles;
+            stats.triangles_rejected += w->triangles;
+            w->triangles = 0;
+            if (kernel_names) stats.draw_kernels.emplace_back("rejected: bounding box outside the frustum");
+            continue;
+        }
+        w->uniforms = make_vertex_uniforms(draw.state);
+        w->uniforms.force_generic = generic_kernels_;
+        w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
+        allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
+        block_total += vertex_blocks(*w);
+        if (kernel_names)
+            stats.draw_kernels.push_back(
+                std::string("vertex=") + vertex_kernel_name(w->uniforms) + " " +
+                raster_kernel_name(pixel_state_of(w->setup, target.depth() != nullptr), generic_kernels_));
     }
 
     // 1. Vertex shading: every block of every draw is one task.
     VertexBlock* blocks = arena_.allocate_array<VertexBlock>(block_total ? block_total : 1);
     std::size_t b = 0;
     for (std::size_t d = 0; d < draw_count; ++d) {
-        const std::size_t n = (frame.draws[d].mesh.vertex_count + kVerticesPerBlock - 1) / kVerticesPerBlock;
+        const std::size_t n = vertex_blocks(work[d]);
         for (std::size_t k = 0; k < n; ++k) blocks[b++] = {std::uint32_t(d), std::uint32_t(k)};
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, block_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -136,9 +171,8 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     for (std::size_t d = 0; d < draw_count; ++d)
         for (std::size_t k = 0; k < work[d].chunk_count; ++k) chunks[c++] = {std::uint32_t(d), std::uint32_t(k)};
 
-    tbb::enumerable_thread_specific<FrameStats> local_stats;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        FrameStats& s = local_stats.local();
+        FrameStats& s = local_stats();
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const DrawWork& w = work[chunks[i].draw];
             const std::size_t begin = std::size_t(chunks[i].index) * kTrianglesPerChunk;
@@ -161,12 +195,12 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
                      [&](int a, int b2) { return bins_.tile_load(a) > bins_.tile_load(b2); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tile_order_.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                          FrameStats& s = local_stats.local();
+                          FrameStats& s = local_stats();
                           for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              rasterize_tile(bins_, tile_order_[i], clear, target, level_, s);
+                              rasterize_tile(bins_, tile_order_[i], clear, target, level_, s, generic_kernels_);
                       });
 
-    for (const FrameStats& s : local_stats) add(stats, s);
+    for (const StatsSlot& s : stats_slots_) add(stats, s.stats);
 }
 
 }  // namespace tessera::detail

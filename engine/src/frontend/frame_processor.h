@@ -19,14 +19,27 @@ namespace tessera::detail {
 
 class FrameProcessor {
 public:
-    FrameProcessor(SimdLevel level, int tile_size);
+    // generic_kernels: DeviceOptions::generic_kernels (no state-specialized
+    // vertex or raster variants).
+    FrameProcessor(SimdLevel level, int tile_size, bool generic_kernels = false);
 
     // Draws `frame` into `target`; must be called inside the worker arena.
-    void run(const Frame& frame, Framebuffer& target, FrameStats& stats);
+    // kernel_names: fill stats.draw_kernels (only when the caller asked for
+    // stats: the strings allocate).
+    void run(const Frame& frame, Framebuffer& target, FrameStats& stats, bool kernel_names = false);
 
 private:
+    // Per-thread counters (one cache line each, indexed by the arena slot),
+    // kept across frames: tbb::enumerable_thread_specific allocated per frame.
+    struct alignas(64) StatsSlot {
+        FrameStats stats;
+    };
+    FrameStats& local_stats();
+
     SimdLevel level_;
     int tile_size_;
+    bool generic_kernels_;
+    std::vector<StatsSlot> stats_slots_;
     Arena arena_;  // shaded vertices and per-draw setup, reset each frame
     FrameBins bins_;
     std::vector<int> tile_order_;

@@ -1,0 +1,62 @@
+#include "setup/draw_reject.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstddef>
+
+namespace tessera::detail {
+
+namespace {
+
+// Relative margin: a corner counts as outside only if the plane value is
+// below -kMargin * (the corner's magnitude), far beyond float rounding of
+// the vertex stage (2^-24 per operation).
+constexpr double kMargin = 1e-4;
+
+}  // namespace
+
+bool draw_outside_view(const Draw& draw) {
+    const Mesh& m = draw.mesh;
+    if (m.vertex_count == 0 || !m.positions) return false;
+    glm::dvec4 lo(m.positions[0]), hi(m.positions[0]);
+    for (std::size_t i = 0; i < m.vertex_count; ++i) {
+        const glm::dvec4 p(m.positions[i]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    for (int k = 0; k < 4; ++k)
+        if (!std::isfinite(lo[k]) || !std::isfinite(hi[k])) return false;  // NaN also fails min/max silently
+    for (std::size_t i = 0; i < m.vertex_count; ++i)
+        for (int k = 0; k < 4; ++k)
+            if (!std::isfinite(m.positions[i][k])) return false;
+
+    const glm::dmat4 mvp = glm::dmat4(draw.state.projection) * glm::dmat4(draw.state.view) * glm::dmat4(draw.state.model);
+    // Frustum planes as functions of clip coordinates, then the eye plane w > 0.
+    const glm::dvec4 frustum[7] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1},
+                                   {0, 0, 1, 1}, {0, 0, -1, 1}, {0, 0, 0, 1}};
+    bool outside[7 + kMaxClipPlanes];
+    for (bool& o : outside) o = true;
+    const int user = draw.state.clip_plane_count;
+    const int corners = lo.w == hi.w ? 8 : 16;
+    for (int c = 0; c < corners; ++c) {
+        const glm::dvec4 p((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z,
+                           (c & 8) ? hi.w : lo.w);
+        const glm::dvec4 clip = mvp * p;
+        const double scale = std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z) + std::abs(clip.w);
+        for (int k = 0; k < 7; ++k)
+            if (!(glm::dot(frustum[k], clip) < -kMargin * scale)) outside[k] = false;
+        for (int k = 0; k < user; ++k) {
+            const glm::dvec4 plane(draw.state.clip_planes[std::size_t(k)]);
+            const double d = glm::dot(plane, p);
+            const double s = std::abs(plane.x * p.x) + std::abs(plane.y * p.y) + std::abs(plane.z * p.z) +
+                             std::abs(plane.w * p.w);
+            if (!(d < -kMargin * s)) outside[7 + k] = false;
+        }
+    }
+    for (int k = 0; k < 7 + user; ++k)
+        if (outside[k]) return true;
+    return false;
+}
+
+}  // namespace tessera::detail
