@@ -1,7 +1,11 @@
 // tessera-dump: renders a tessera-scene/1 file to an image.
 //
 //   tessera-dump SCENE.json -o OUT.png [--threads N] [--tile-size N]
-//                [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--stats]
+//                [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--generic-kernels]
+//                [--stats]
+//
+// --stats prints one JSON object: frame times (the frame alone: clear, draws,
+// finish), counters, and per draw the kernel variants it ran.
 //
 // Exit codes: 0 success, 2 bad input (message on stderr), 1 other failure.
 #include "image_io.h"
@@ -23,7 +27,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: tessera-dump SCENE.json -o OUT.{png,exr,tif,...} [--threads N] [--tile-size N]\n"
-    "                    [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--stats]\n";
+    "                    [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--generic-kernels] [--stats]\n";
 
 struct BadInput {
     std::string message;
@@ -37,6 +41,7 @@ struct Options {
     int frames = 1;
     tessera::SimdLevel simd = tessera::SimdLevel::Auto;
     bool stats = false;
+    bool generic_kernels = false;
 };
 
 int parse_int(std::string_view flag, std::string_view text, int lo, int hi) {
@@ -70,6 +75,7 @@ Options parse_args(int argc, char** argv) {
         else if (a == "--frames") o.frames = parse_int(a, value(i), 1, 100000);
         else if (a == "--simd") o.simd = parse_simd(value(i));
         else if (a == "--stats") o.stats = true;
+        else if (a == "--generic-kernels") o.generic_kernels = true;
         else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); std::exit(0); }
         else if (!a.empty() && a[0] == '-') throw BadInput{"unknown option '" + std::string(a) + "'"};
         else if (o.scene.empty()) o.scene = a;
@@ -92,12 +98,15 @@ void print_stats(const Options& o, const tessera::Device& device, const tessera:
         "{\"frame_ms_median\": %.4f, \"frame_ms_min\": %.4f, \"frames\": %zu, \"threads\": %d, "
         "\"tile_size\": %d, \"simd\": \"%s\", \"triangles_in\": %llu, \"triangles_culled\": %llu, "
         "\"triangles_clipped\": %llu, \"triangles_dropped\": %llu, \"triangles_drawn\": %llu, "
-        "\"pixels_shaded\": %llu}\n",
+        "\"pixels_shaded\": %llu, \"draws_rejected\": %llu, \"draw_kernels\": [",
         median(ms), *std::min_element(ms.begin(), ms.end()), ms.size(), device.threads(), device.tile_size(),
         tessera::to_string(device.simd()), (unsigned long long)s.triangles_in,
         (unsigned long long)s.triangles_culled, (unsigned long long)s.triangles_clipped,
         (unsigned long long)s.triangles_dropped, (unsigned long long)s.triangles_drawn,
-        (unsigned long long)s.pixels_shaded);
+        (unsigned long long)s.pixels_shaded, (unsigned long long)s.draws_rejected);
+    for (std::size_t i = 0; i < s.draw_kernels.size(); ++i)
+        std::printf("%s\"%s\"", i ? ", " : "", s.draw_kernels[i].c_str());  // names hold no quotes
+    std::printf("]}\n");
     (void)o;
 }
 
@@ -109,6 +118,7 @@ int run(const Options& o) {
     dopt.threads = o.threads;
     dopt.tile_size = o.tile_size;
     dopt.simd = o.simd;
+    dopt.generic_kernels = o.generic_kernels;
     tessera::Device device(dopt);
     tessera::Framebuffer fb(scene.width, scene.height);
     const tessera::Frame frame = scene.make_frame();

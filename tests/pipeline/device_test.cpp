@@ -262,3 +262,44 @@ TEST(Device, MeshBufferOwnsItsCopy) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Device, DrawsOutsideTheFrustumAreRejectedBeforeShading) {
+    Device device;
+    Framebuffer fb(16, 16);
+    FullScreenQuad inside, behind;
+    for (auto& p : behind.positions) p.z = 2.0f;  // beyond the far plane (z > w)
+    Frame frame;
+    frame.draws.push_back(behind.draw({1, 0, 0, 1}));
+    frame.draws.push_back(inside.draw({0, 1, 0, 1}));
+    tessera::FrameStats stats;
+    device.submit(frame, fb, &stats).wait();
+    EXPECT_EQ(stats.draws_rejected, 1u);
+    ASSERT_EQ(stats.draw_kernels.size(), 2u);
+    EXPECT_NE(stats.draw_kernels[0].find("rejected"), std::string::npos) << stats.draw_kernels[0];
+    EXPECT_EQ(stats.draw_kernels[1].find("rejected"), std::string::npos) << stats.draw_kernels[1];
+    EXPECT_EQ(stats.triangles_drawn, 2u);
+    EXPECT_EQ(pixel(fb, 8, 8)[1], 255);
+}
+
+TEST(Device, GenericKernelsDrawTheSameBytes) {
+    Framebuffer a(32, 32), b(32, 32);
+    FullScreenQuad quad;
+    Frame frame;
+    Draw d = quad.draw({0.3f, 0.6f, 0.9f, 1.0f});
+    d.state.lighting = true;
+    d.state.light_count = 1;
+    frame.draws.push_back(d);
+    tessera::FrameStats specialized, generic;
+    Device(DeviceOptions{}).submit(frame, a, &specialized).wait();
+    DeviceOptions o;
+    o.generic_kernels = true;
+    Device(o).submit(frame, b, &generic).wait();
+    EXPECT_TRUE(a.read_rgba8_top_down() == b.read_rgba8_top_down());
+    ASSERT_EQ(generic.draw_kernels.size(), 1u);
+    EXPECT_NE(generic.draw_kernels[0].find("generic"), std::string::npos) << generic.draw_kernels[0];
+    EXPECT_NE(specialized.draw_kernels[0], generic.draw_kernels[0]);
+}
+
+}  // namespace

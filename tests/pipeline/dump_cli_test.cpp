@@ -51,10 +51,15 @@ TEST(DumpCli, StatsPrintOneJsonObjectWithEveryCounter) {
     const Result r = run(kScenes + "/default.json --stats --frames 3 --threads 2 --tile-size 32");
     ASSERT_EQ(r.exit_code, 0) << r.out;
     for (const char* key : {"frame_ms_median", "frame_ms_min", "threads", "simd", "triangles_in", "triangles_culled",
-                            "triangles_clipped", "triangles_dropped", "triangles_drawn", "pixels_shaded"})
+                            "triangles_clipped", "triangles_dropped", "triangles_drawn", "pixels_shaded",
+                            "draws_rejected", "draw_kernels"})
         EXPECT_NE(r.out.find(std::string("\"") + key + "\""), std::string::npos) << key << " in " << r.out;
     EXPECT_NE(r.out.find("\"threads\": 2"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.front(), '{');
+    EXPECT_NE(r.out.find("vertex="), std::string::npos) << "kernel variant per draw: " << r.out;
+    const Result g = run(kScenes + "/default.json --stats --generic-kernels");
+    ASSERT_EQ(g.exit_code, 0) << g.out;
+    EXPECT_NE(g.out.find("vertex=generic"), std::string::npos) << g.out;
 }
 
 TEST(DumpCli, MissingSceneFileIsBadInput) {

@@ -88,7 +88,7 @@ struct Device::Impl {
 
     explicit Impl(const DeviceOptions& o)
         : level(resolve_level(o.simd)), tile_size(checked_tile_size(o.tile_size)),
-          arena(o.arena), processor(level, tile_size) {
+          arena(o.arena), processor(level, tile_size, o.generic_kernels) {
         if (o.threads < 0) throw Error("DeviceOptions.threads must be >= 0 (0 = all cores)");
         if (!arena) {
             owned_arena.emplace(o.threads > 0 ? o.threads : tbb::info::default_concurrency());
@@ -132,7 +132,7 @@ struct Device::Impl {
             try {
                 FrameStats stats;
                 Framebuffer& target = render_target(*job.frame, *job.target);
-                arena->execute([&] { processor.run(*job.frame, target, stats); });
+                arena->execute([&] { processor.run(*job.frame, target, stats, job.stats != nullptr); });
                 if (&target != job.target)
                     for (int y = 0; y < target.height(); ++y)
                         detail::write_row_from_rgba8(*job.target, y, target.color_row(y));
