@@ -26,11 +26,15 @@ SCENES = [("bench_vertex_bound.json", "vertex-bound"), ("bench_fill_bound.json",
           ("bench_real_mesh.json", "real meshes")]
 
 
+LOADS = []  # 1-minute load averages at the start of each program (Google Benchmark's context)
+
+
 def load(path):
     if not os.path.exists(path):
         return {}
     with open(path) as f:
         data = json.load(f)
+    LOADS.extend(data.get("context", {}).get("load_avg", [])[:1])
     out = {}
     for b in data.get("benchmarks", []):
         if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
@@ -92,7 +96,12 @@ def make(results_dir, root):
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     out = [f"Measured by `scripts/bench.sh` on {now}, commit `{git_commit(root)}`: {cpu_model()}, "
            f"{os.cpu_count()} cores; Mesa {renderer or 'llvmpipe'} through OSMesa. "
-           "Each ratio comes from one process that timed both renderers.", ""]
+           "Each ratio comes from one process that timed both renderers."]
+    if LOADS:
+        out[-1] += (f" Load average when the programs started: {min(LOADS):.1f} to {max(LOADS):.1f} "
+                    f"on {os.cpu_count()} cores (other work on the machine takes cores from the "
+                    "2-thread runs).")
+    out.append("")
 
     out += ["**Frames, tessera vs llvmpipe** (1920x1080, median ms per frame of frames drawn alternately "
             "by both, same thread count: tessera `DeviceOptions::threads`, llvmpipe `LP_NUM_THREADS`; "
