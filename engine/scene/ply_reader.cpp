@@ -366,6 +366,9 @@ private:
     }
 
     void skip_element(const Element& e) {
+        // An element without properties has no bytes to skip, whatever its
+        // count (a count of 1e15 must not loop 1e15 times: found by fuzzing).
+        if (e.properties.empty()) return;
         for (std::size_t i = 0; i < e.count; ++i)
             for (const Property& p : e.properties) {
                 if (p.is_list) skip_list(p, e.name.c_str(), i);

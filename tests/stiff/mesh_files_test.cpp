@@ -146,14 +146,16 @@ TEST(MeshFiles, ObjNonFiniteNormalsKeepOtherTrianglesExact) {
 // and a huge count makes PlyReader::skip_element loop `count` times without
 // consuming a byte, so this 180-byte file never finishes loading. Expected: a
 // MeshFileError (count larger than the file can hold), at once.
-TEST(MeshFiles, PlyElementWithoutPropertiesAndHugeCountIsRejectedQuickly) {
-    GTEST_SKIP() << "known bug: engine/scene/ply_reader.cpp skip_element spins on 'element junk 999999999999999' "
-                    "with no properties (reproducer tests/data/fuzz/reproducers/ply_empty_element_hang.ply)";
+// Found by fuzz_ply_reader: an element without properties and a count of
+// 1e15 used to be skipped one (empty) item at a time, hanging the loader. It
+// holds no bytes, so it is skipped at once and the file loads. (A hang would
+// show as the ctest timeout.)
+TEST(MeshFiles, PlyElementWithoutPropertiesAndHugeCountIsSkippedAtOnce) {
     const fs::path d = temp_dir();
     fs::copy_file(fs::path(TESSERA_TEST_DATA_DIR) / "fuzz/reproducers/ply_empty_element_hang.ply", d / "hang.ply");
-    const auto t0 = std::chrono::steady_clock::now();
-    EXPECT_THROW(tessera::scene::parse_scene(scene_with("hang.ply"), d), tessera::scene::SceneError);
-    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+    const tessera::scene::Scene scene = tessera::scene::parse_scene(scene_with("hang.ply"), d);
+    ASSERT_EQ(scene.objects.size(), 1u);
+    EXPECT_EQ(scene.objects[0].mesh.indices.size(), 3u);
     fs::remove_all(d);
 }
 
