@@ -54,8 +54,8 @@ struct ClipSpace {
     int user_planes = 0;                   // ClipVertex::kDist + [0, user_planes) are valid
 };
 
-// Signed distance of v to a plane: >= 0 is inside.
-float plane_distance(const ClipVertex& v, int plane, const ClipSpace& cs);
+// Signed distance of v to a plane: >= 0 is inside (in double, see clip.cpp).
+double plane_distance(const ClipVertex& v, int plane, const ClipSpace& cs);
 
 // Outcode of a vertex over every plane (frustum, guard band, eye, user).
 std::uint32_t clip_outcode(const ClipVertex& v, const ClipSpace& cs);

@@ -85,13 +85,19 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
         ++stats.triangles_clipped;
         ClipVertex scratch[kMaxClipVertices];
         n = clip_polygon(poly, n, planes, ctx.clip_space, scratch);
-        if (n < 3) return 0;
+        if (n < 3) {  // nothing left inside: as if rejected
+            ++stats.triangles_rejected;
+            return 0;
+        }
     }
 
     WindowVertex wv[kMaxClipVertices];
     for (int i = 0; i < n; ++i) {
         const float* p = poly[i].v + ClipVertex::kPos;
-        if (!(p[3] >= kMinW)) return 0;  // rounding in a degenerate clip: nothing sensible to draw
+        if (!(p[3] >= kMinW)) {  // rounding in a degenerate clip: nothing sensible to draw
+            ++stats.triangles_culled;
+            return 0;
+        }
         wv[i] = to_window(p[0], p[1], p[2], p[3], ctx.viewport);
     }
 
