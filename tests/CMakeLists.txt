@@ -26,6 +26,14 @@ function(tessera_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endfunction()
 
+# The ThreadSanitizer build has only the folders with tests labeled threads.
+if(TESSERA_SANITIZE STREQUAL "thread")
+  add_subdirectory(raster)
+  add_subdirectory(pipeline)
+  add_subdirectory(stiff)
+  return()
+endif()
+
 add_subdirectory(simd)
 add_subdirectory(vertex)
 add_subdirectory(raster)
