@@ -303,3 +303,22 @@ TEST(Device, GenericKernelsDrawTheSameBytes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Device, RunsInACallerOwnedArena) {
+    tbb::task_arena arena(1);
+    DeviceOptions o;
+    o.arena = &arena;
+    o.threads = 7;  // ignored: the caller's arena decides
+    Device device(o);
+    EXPECT_EQ(device.threads(), 1);
+    Framebuffer fb(20, 20);
+    FullScreenQuad quad;
+    Frame frame;
+    frame.draws.push_back(quad.draw({0, 0, 1, 1}));
+    device.submit(frame, fb).wait();
+    EXPECT_EQ(pixel(fb, 10, 10)[2], 255);
+}
+
+}  // namespace
