@@ -9,6 +9,16 @@ namespace tessera::detail {
 namespace {
 // pipeline.md 6: clamp, scale in single precision, round half to even.
 std::uint8_t unorm8(float v) { return static_cast<std::uint8_t>(std::nearbyint(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+// RGBA <-> BGRA: the same swap both ways.
+void swap_red_blue(const std::uint8_t* in, std::uint8_t* out, std::size_t pixels) {
+    for (std::size_t x = 0; x < pixels; ++x) {
+        out[4 * x + 0] = in[4 * x + 2];
+        out[4 * x + 1] = in[4 * x + 1];
+        out[4 * x + 2] = in[4 * x + 0];
+        out[4 * x + 3] = in[4 * x + 3];
+    }
+}
 }  // namespace
 
 void read_row_as_rgba8(const Framebuffer& fb, int y, std::uint8_t* out) {
@@ -16,14 +26,7 @@ void read_row_as_rgba8(const Framebuffer& fb, int y, std::uint8_t* out) {
     const std::size_t w = static_cast<std::size_t>(fb.width());
     switch (fb.format()) {
         case PixelFormat::RGBA8: std::memcpy(out, row, 4 * w); break;
-        case PixelFormat::BGRA8:
-            for (std::size_t x = 0; x < w; ++x) {
-                out[4 * x + 0] = row[4 * x + 2];
-                out[4 * x + 1] = row[4 * x + 1];
-                out[4 * x + 2] = row[4 * x + 0];
-                out[4 * x + 3] = row[4 * x + 3];
-            }
-            break;
+        case PixelFormat::BGRA8: swap_red_blue(row, out, w); break;
         case PixelFormat::RGBA32F:
             for (std::size_t i = 0; i < 4 * w; ++i) {
                 float v;
@@ -39,14 +42,7 @@ void write_row_from_rgba8(Framebuffer& fb, int y, const std::uint8_t* in) {
     const std::size_t w = static_cast<std::size_t>(fb.width());
     switch (fb.format()) {
         case PixelFormat::RGBA8: std::memcpy(row, in, 4 * w); break;
-        case PixelFormat::BGRA8:
-            for (std::size_t x = 0; x < w; ++x) {
-                row[4 * x + 0] = in[4 * x + 2];
-                row[4 * x + 1] = in[4 * x + 1];
-                row[4 * x + 2] = in[4 * x + 0];
-                row[4 * x + 3] = in[4 * x + 3];
-            }
-            break;
+        case PixelFormat::BGRA8: swap_red_blue(in, row, w); break;
         case PixelFormat::RGBA32F:
             for (std::size_t i = 0; i < 4 * w; ++i) {
                 const float v = static_cast<float>(in[i]) / 255.0f;
