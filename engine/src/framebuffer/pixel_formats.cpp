@@ -6,9 +6,11 @@
 
 namespace tessera::detail {
 
+std::uint8_t float_to_unorm8(float c) {
+    return static_cast<std::uint8_t>(std::nearbyint(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+}
+
 namespace {
-// pipeline.md 6: clamp, scale in single precision, round half to even.
-std::uint8_t unorm8(float v) { return static_cast<std::uint8_t>(std::nearbyint(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 // RGBA <-> BGRA: the same swap both ways.
 void swap_red_blue(const std::uint8_t* in, std::uint8_t* out, std::size_t pixels) {
@@ -31,7 +33,7 @@ void read_row_as_rgba8(const Framebuffer& fb, int y, std::uint8_t* out) {
             for (std::size_t i = 0; i < 4 * w; ++i) {
                 float v;
                 std::memcpy(&v, row + 4 * i, 4);
-                out[i] = unorm8(v);
+                out[i] = float_to_unorm8(v);
             }
             break;
     }

@@ -10,6 +10,10 @@
 
 namespace tessera::detail {
 
+// pipeline.md 6: clamp to [0,1], scale by 255 in single precision, round
+// half to even (0.3 -> 76).
+std::uint8_t float_to_unorm8(float c);
+
 // Row `y` of `fb` (any format) into `rgba8_row` (width * 4 bytes).
 void read_row_as_rgba8(const Framebuffer& fb, int y, std::uint8_t* rgba8_row);
 // `rgba8_row` into row `y` of `fb` (any format).

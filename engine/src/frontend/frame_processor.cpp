@@ -1,5 +1,6 @@
 #include "frontend/frame_processor.h"
 
+#include "framebuffer/pixel_formats.h"
 #include "raster/raster_kernels.h"
 #include "setup/assembly.h"
 #include "setup/draw_reject.h"
@@ -70,12 +71,6 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.depth_write = s.depth_write;
     d.blend = s.blend;
     return d;
-}
-
-std::uint8_t to_unorm8(float c) {
-    // pipeline.md 6: clamp, scale in single precision, round half to even.
-    const float v = std::clamp(c, 0.0f, 1.0f) * 255.0f;
-    return static_cast<std::uint8_t>(std::nearbyint(v));
 }
 
 void add(FrameStats& into, const FrameStats& s) {
@@ -186,7 +181,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     // 3. Rasterization: heavy tiles first, so the last task to finish is short.
     ClearState clear;
     clear.clear = frame.clear;
-    for (int i = 0; i < 4; ++i) clear.color[i] = to_unorm8(frame.clear_color[i]);
+    for (int i = 0; i < 4; ++i) clear.color[i] = float_to_unorm8(frame.clear_color[i]);
     clear.depth = frame.clear_depth;
     const int tile_count = bins_.tiles_x() * bins_.tiles_y();
     tile_order_.resize(static_cast<std::size_t>(tile_count));
