@@ -28,8 +28,12 @@ if(PKG_CONFIG_FOUND)
 endif()
 find_path(TESSERA_BENCH_GL_INCLUDE_DIR GL/gl.h)
 if(TARGET PkgConfig::TESSERA_BENCH_OSMESA AND TESSERA_BENCH_GL_INCLUDE_DIR)
-  tessera_bench(tessera_bench_vs_llvmpipe llvmpipe_compare.cpp gl_player.cpp)
-  target_include_directories(tessera_bench_vs_llvmpipe PRIVATE ${TESSERA_BENCH_GL_INCLUDE_DIR})
+  # The GL state replay is the conformance oracle's (compiled here too, so the
+  # benchmark builds without the tests).
+  tessera_bench(tessera_bench_vs_llvmpipe llvmpipe_compare.cpp gl_player.cpp
+    ${PROJECT_SOURCE_DIR}/tests/conformance/gl_replay.cpp)
+  target_include_directories(tessera_bench_vs_llvmpipe PRIVATE ${TESSERA_BENCH_GL_INCLUDE_DIR}
+    ${PROJECT_SOURCE_DIR}/tests/conformance)
   target_link_libraries(tessera_bench_vs_llvmpipe PRIVATE PkgConfig::TESSERA_BENCH_OSMESA)
 else()
   message(STATUS "OSMesa not found: tessera_bench_vs_llvmpipe is not built")

@@ -5,14 +5,16 @@
 // (GL 1.5, entry points from OSMesaGetProcAddress) and then draws frames
 // from them as often as asked.
 //
-// The state translation follows the oracle's (framebuffer object with RGBA8
-// color and 32-bit float depth, lights through the view matrix, modelview =
-// view * model). Refused (GlPlayerError): textures, fog, alpha test,
+// The state translation is the oracle's own (tests/conformance/gl_replay.h:
+// framebuffer object with RGBA8 color and 32-bit float depth, lights through
+// the view matrix, modelview = view * model). Refused (GlPlayerError): textures, fog, alpha test,
 // scissor, points and lines (the benchmark scenes use none).
 //
 // LP_NUM_THREADS and GALLIUM_DRIVER are read by Mesa once per process, when
 // the first context is made: the first GlPlayer of a process sets them.
 #pragma once
+
+#include "gl_replay_error.h"
 
 #include <tessera/scene/scene.h>
 
@@ -24,10 +26,8 @@
 
 namespace tessera::bench {
 
-class GlPlayerError : public std::runtime_error {
-public:
-    explicit GlPlayerError(const std::string& what) : std::runtime_error(what) {}
-};
+// Also what the shared GL replay (tests/conformance/gl_replay.h) throws.
+using GlPlayerError = glreplay::GlReplayError;
 
 class GlPlayer {
 public:

@@ -12,7 +12,7 @@ find_package(nlohmann_json REQUIRED)
 # build and run before those exist.
 # The image metrics live in tests/reference (shared with the accuracy report).
 include(${PROJECT_SOURCE_DIR}/tests/reference/tessera_reference.cmake)
-add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp)
+add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp gl_replay.cpp)
 target_include_directories(tessera_osmesa_oracle
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine/include
   PRIVATE ${TESSERA_GL_INCLUDE_DIR} ${TESSERA_OSMESA_INCLUDE_DIR})

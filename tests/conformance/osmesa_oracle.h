@@ -18,6 +18,8 @@
 // context is per thread, but the gallium screen is shared).
 #pragma once
 
+#include "gl_replay_error.h"
+
 #include <tessera/scene/scene.h>
 
 #include <cstdint>
@@ -27,10 +29,8 @@
 
 namespace tessera::conformance {
 
-class OracleError : public std::runtime_error {
-public:
-    explicit OracleError(const std::string& what) : std::runtime_error(what) {}
-};
+// Also what the shared GL replay (gl_replay.h) throws.
+using OracleError = glreplay::GlReplayError;
 
 struct OsmesaOptions {
     std::string driver = "llvmpipe";  // GALLIUM_DRIVER: "llvmpipe" or "softpipe"

@@ -1,0 +1,79 @@
+// Mesa through OSMesa, shared by the conformance oracle (osmesa_oracle.h)
+// and the llvmpipe benchmark (bench/gl_player.h): the table of GL entry
+// points and the fixed-function replay of a tessera Scene's state.
+//
+// Every entry point comes from OSMesaGetProcAddress rather than being linked
+// by name: tessera's GL ES facade (libtessera_gles1) defines gl* symbols of
+// its own, and a by-name call could bind to those and render with tessera.
+#pragma once
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "gl_replay_error.h"
+
+#include <tessera/scene/scene.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace tessera::glreplay {
+
+#define TESSERA_GL_REPLAY_FUNCTIONS(X)                                                                 \
+    X(AlphaFunc) X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BlendFunc) X(BufferData)      \
+    X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(ClearDepth) X(ClipPlane) X(Color4fv)           \
+    X(ColorMask) X(ColorMaterial) X(ColorPointer) X(CullFace) X(DeleteBuffers) X(DeleteFramebuffers)  \
+    X(DeleteRenderbuffers) X(DepthFunc) X(DepthMask) X(DepthRange) X(Disable) X(DisableClientState)   \
+    X(DrawArrays) X(DrawElements) X(Enable) X(EnableClientState) X(Finish) X(Fogf) X(Fogfv) X(Fogi)   \
+    X(FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)      \
+    X(GetError) X(GetString) X(LightModelfv) X(LightModeli) X(Lightf) X(Lightfv) X(LineWidth)         \
+    X(LoadMatrixf) X(Materialf) X(Materialfv) X(MatrixMode) X(Normal3f) X(NormalPointer)              \
+    X(PixelStorei) X(PointSize) X(ReadPixels) X(RenderbufferStorage) X(Scissor) X(ShadeModel)         \
+    X(VertexPointer) X(Viewport)
+
+struct GlApi {
+#define TESSERA_GL_REPLAY_MEMBER(name) decltype(&::gl##name) name = nullptr;
+    TESSERA_GL_REPLAY_FUNCTIONS(TESSERA_GL_REPLAY_MEMBER)
+#undef TESSERA_GL_REPLAY_MEMBER
+    // Fills the table; a context must be current. Throws GlReplayError.
+    void load();
+};
+extern GlApi gl;
+
+// Throws GlReplayError naming `what` if GL has recorded an error.
+void check_gl(const char* what);
+GLenum gl_compare(CompareFunc f);
+GLenum gl_primitive(scene::PrimitiveKind p);
+void set_enabled(GLenum cap, bool on);
+
+// Lights go in with the view matrix on the modelview stack, so GL moves them
+// to eye space as the loader does (OpenGL 1.5, 2.14.1); light model too.
+void setup_lights(const scene::Scene& scene);
+// Matrices (modelview = view * model), clip planes, materials, shading,
+// culling, depth and blending of one object.
+void setup_object_state(const scene::Object& obj);
+
+// A framebuffer object with tessera's formats: RGBA8 color, float depth.
+struct Fbo {
+    GLuint fbo = 0, color = 0, depth = 0;
+    Fbo(int w, int h);
+    ~Fbo();
+    Fbo(const Fbo&) = delete;
+    Fbo& operator=(const Fbo&) = delete;
+};
+
+// GL rows are bottom row first; tessera's images top row first.
+template <typename T>
+std::vector<T> flip_rows(const std::vector<T>& in, int h) {
+    const std::size_t row = in.size() / static_cast<std::size_t>(h);
+    std::vector<T> out(in.size());
+    for (int y = 0; y < h; ++y)
+        std::copy_n(in.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * row), row,
+                    out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(h - 1 - y) * row));
+    return out;
+}
+
+}  // namespace tessera::glreplay
