@@ -1,6 +1,7 @@
 // Triangle setup + binning throughput (triangles/s), through the internal
 // FrameBins API on one thread: begin_frame, setup_chunk over chunks of 2048
-// triangles (the frame processor's granularity) and finish_binning; no
+// triangles (the frame processor's granularity) and finish_binning, after
+// window_vertices (the per-vertex outcodes and window positions); no
 // rasterization. Shaded vertices are made directly in clip space.
 //
 //   setup/grid_4px     1920x1080 covered by 4x4-pixel cells (2 triangles each,
@@ -14,6 +15,7 @@
 
 #include "binner/frame_bins.h"
 #include "setup/draw_setup.h"
+#include "setup/window_vertices.h"
 #include "vertex/shaded_vertices.h"
 
 #include <benchmark/benchmark.h>
@@ -111,7 +113,19 @@ Soup clip_guard() {
 
 void BM_Setup(benchmark::State& state, Soup (*make)()) {
     Soup soup = make();
-    const detail::ShadedVertices verts = soup.view();
+    detail::ShadedVertices verts = soup.view();
+    // The per-vertex half of setup (outcodes, window positions), as the
+    // frame runs it after vertex shading: part of the timed work.
+    const std::size_t padded = detail::padded_vertex_count(verts.count);
+    std::vector<std::uint32_t> outcode(padded);
+    std::vector<std::int32_t> window_x(padded), window_y(padded);
+    std::vector<float> window_z(padded);
+    verts.outcode = outcode.data();
+    verts.window_x = window_x.data();
+    verts.window_y = window_y.data();
+    verts.window_z = window_z.data();
+    const detail::WindowVerticesFn window_vertices = detail::window_vertices_for(detect_simd_level());
+    const detail::WindowParams window_params = detail::make_window_params(0, kWidth, kHeight);
     detail::DrawSetup draw;
     draw.primitives.primitive = Primitive::Triangles;
     draw.primitives.indices = soup.indices.empty() ? nullptr : soup.indices.data();
@@ -123,6 +137,7 @@ void BM_Setup(benchmark::State& state, Soup (*make)()) {
     FrameStats stats;
     auto frame = [&] {
         stats = FrameStats{};
+        window_vertices(window_params, 0, verts.count, verts);
         bins.begin_frame(detail::TargetInfo{kWidth, kHeight, 64});
         const std::size_t first = bins.add_chunks(chunks);
         for (std::size_t c = 0; c < chunks; ++c)

@@ -4,6 +4,7 @@
 
 #include "binner/frame_bins.h"
 #include "setup/draw_setup.h"
+#include "setup/window_vertices.h"
 #include "vertex/shaded_vertices.h"
 
 #include <tessera/device.h>
@@ -69,6 +70,9 @@ struct RenderOptions {
     std::size_t chunk_triangles = 5;  // small, to exercise many chunks
     bool reverse_tiles = false;
     bool generic_kernels = false;  // DeviceOptions::generic_kernels
+    // Precompute outcodes and window positions per vertex (window_vertices.h),
+    // as the Device does; false: setup computes them per triangle.
+    bool window_vertices = true;
     detail::ClearState clear{true, {0, 0, 0, 0}, 1.0f};
 };
 
@@ -78,9 +82,28 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
     FrameStats stats;
     std::vector<detail::ShadedVertices> views;
     views.reserve(draws.size());
+    struct WindowStorage {
+        std::vector<std::uint32_t> code;
+        std::vector<std::int32_t> x, y;
+        std::vector<float> z;
+    };
+    std::vector<WindowStorage> window_storage(draws.size());
     for (std::size_t d = 0; d < draws.size(); ++d) {
         TestDraw& td = draws[d];
         views.push_back(td.verts->view());
+        if (o.window_vertices) {
+            detail::ShadedVertices& v = views.back();
+            const std::size_t n = std::max<std::size_t>(detail::padded_vertex_count(v.count), 1);
+            WindowStorage& ws = window_storage[d];
+            ws.code.resize(n), ws.x.resize(n), ws.y.resize(n), ws.z.resize(n);
+            v.outcode = ws.code.data();
+            v.window_x = ws.x.data();
+            v.window_y = ws.y.data();
+            v.window_z = ws.z.data();
+            const SimdLevel level = o.level == SimdLevel::Auto ? detect_simd_level() : o.level;
+            detail::window_vertices_for(level)(detail::make_window_params(td.verts->planes, fb.width(), fb.height()),
+                                               0, v.count, v);
+        }
         td.setup.draw_index = std::uint32_t(d);
         td.setup.two_sided = td.verts->two_sided;
         td.setup.clip_plane_count = td.verts->planes;

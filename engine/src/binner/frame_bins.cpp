@@ -79,7 +79,7 @@ std::size_t FrameBins::add_chunks(std::size_t n) {
     for (std::size_t c = first; c < im.chunk_count; ++c) {
         BinChunk& ch = *im.chunk_pool[c];
         ch.draw = nullptr;
-        ch.records.clear();
+        ch.record_count = 0;
         ch.entries.clear();
     }
     return first;
@@ -90,18 +90,18 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     Impl& im = *impl_;
     BinChunk& ch = *im.chunk_pool[chunk];
     ch.draw = &draw;
-    ch.records.clear();
+    ch.record_count = 0;
     ch.unsorted.clear();
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
-    TriangleRecord pieces[kMaxTrianglesPerPrimitive];
     for (std::size_t t = tri_begin; t < tri_end; ++t) {
-        const int n = setup_primitive(ctx, t, pieces, stats);
-        for (int i = 0; i < n; ++i) {
-            const auto index = static_cast<std::uint32_t>(ch.records.size());
-            ch.records.push_back(pieces[i]);
-            bin_record(im, pieces[i], index, ch.unsorted);
-        }
+        // Set up in place (no copy of the records): room for a whole fan.
+        if (ch.records.size() < ch.record_count + kMaxTrianglesPerPrimitive)
+            ch.records.resize(std::max(ch.records.size() * 2, ch.record_count + kMaxTrianglesPerPrimitive));
+        TriangleRecord* out = ch.records.data() + ch.record_count;
+        const int n = setup_primitive(ctx, t, out, stats);
+        for (int i = 0; i < n; ++i) bin_record(im, out[i], static_cast<std::uint32_t>(ch.record_count + i), ch.unsorted);
+        ch.record_count += std::size_t(n);
     }
     group_by_tile(ch, std::size_t(im.tiles_x) * std::size_t(im.tiles_y));
 }

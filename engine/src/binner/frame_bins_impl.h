@@ -22,7 +22,10 @@ namespace tessera::detail {
 
 struct BinChunk {
     const DrawSetup* draw = nullptr;
+    // records[0, record_count) are this frame's; the vector only grows (its
+    // size is a high-water mark, so setup writes records in place).
     std::vector<TriangleRecord> records;
+    std::size_t record_count = 0;
     // (tile << 32) | record index; grouped by tile after setup by a stable
     // counting sort, so the records of one tile stay in submission order.
     std::vector<std::uint64_t> entries;

@@ -5,6 +5,7 @@
 #include "setup/assembly.h"
 #include "setup/draw_reject.h"
 #include "setup/draw_setup.h"
+#include "setup/window_vertices.h"
 #include "vertex/vertex_kernels.h"
 
 #include <oneapi/tbb/blocked_range.h>
@@ -32,6 +33,7 @@ struct DrawWork {
     DrawSetup setup;
     VertexInput input;
     VertexUniforms uniforms;
+    WindowParams window;
     std::size_t first_chunk = 0;
     std::size_t chunk_count = 0;
     std::size_t triangles = 0;
@@ -52,6 +54,10 @@ void allocate_outputs(Arena& arena, const DrawState& state, std::size_t vertex_c
     if (state.lighting && state.light_model.two_sided)
         for (float*& p : v.back) p = alloc_floats(arena, n);
     for (int i = 0; i < state.clip_plane_count; ++i) v.clip_dist[i] = alloc_floats(arena, n);
+    v.outcode = arena.allocate_array<std::uint32_t>(n);
+    v.window_x = arena.allocate_array<std::int32_t>(n);
+    v.window_y = arena.allocate_array<std::int32_t>(n);
+    v.window_z = alloc_floats(arena, n);
 }
 
 DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
@@ -102,6 +108,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     for (StatsSlot& s : stats_slots_) s.stats = FrameStats{};
     bins_.begin_frame(TargetInfo{target.width(), target.height(), tile_size_});
     const VertexKernels kernels = vertex_kernels_for(level_);
+    const WindowVerticesFn window_vertices = window_vertices_for(level_);
 
     // Per-draw records live in the arena (no allocation once warmed up).
     const std::size_t draw_count = frame.draws.size();
@@ -126,6 +133,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         }
         w->uniforms = make_vertex_uniforms(draw.state);
         w->uniforms.force_generic = generic_kernels_;
+        w->window = make_window_params(draw.state.clip_plane_count, target.width(), target.height());
         w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
         allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
         block_total += vertex_blocks(*w);
@@ -148,6 +156,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
             const std::size_t first = std::size_t(blocks[i].block) * kVerticesPerBlock;
             const std::size_t count = std::min(kVerticesPerBlock, w.verts.count - first);
             kernels.shade_vertices(w.uniforms, w.input, first, count, w.verts);
+            window_vertices(w.window, first, count, w.verts);  // while the block is in cache
         }
     });
 

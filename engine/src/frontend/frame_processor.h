@@ -1,5 +1,5 @@
 // Runs one frame through the pipeline stages:
-//   vertex shading (all draws, in parallel blocks)
+//   vertex shading and per-vertex window positions (all draws, in parallel blocks)
 //   -> setup + binning (all draws, in parallel chunks of triangles)
 //   -> tile rasterization (all tiles in parallel, heaviest first).
 // Owns the memory a frame needs and keeps it from frame to frame, so the

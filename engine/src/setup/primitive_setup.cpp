@@ -1,6 +1,7 @@
 #include "setup/primitive_setup.h"
 
 #include "setup/assembly.h"
+#include "setup/window_vertices.h"
 
 #include <cmath>
 
@@ -32,20 +33,68 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     PrimitiveContext ctx;
     ctx.draw = &draw;
     ctx.verts = &verts;
-    ctx.viewport = make_viewport(width, height);
-    // |x_w| reaches width + kGuardBandPixels at x = g * w: g = 1 + 2 G / width.
-    ctx.clip_space.guard_x = float(1.0 + 2.0 * double(kGuardBandPixels) / double(width));
-    ctx.clip_space.guard_y = float(1.0 + 2.0 * double(kGuardBandPixels) / double(height));
-    ctx.clip_space.user_planes = draw.clip_plane_count;
+    const WindowParams wp = make_window_params(draw.clip_plane_count, width, height);
+    ctx.viewport = wp.viewport;
+    ctx.clip_space = wp.clip_space;
     ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;
     ctx.smooth = draw.shade_model == ShadeModel::Smooth;
     return ctx;
 }
 
+namespace {
+
+// A triangle with no real clip plane crossed, from the vertices' precomputed
+// window positions (window_vertices.h): the same records, counts and order
+// of decisions as the clip path of setup_primitive gives with n = 3.
+int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, TriangleRecord* out,
+                    FrameStats& stats) {
+    const DrawSetup& draw = *ctx.draw;
+    const ShadedVertices& sv = *ctx.verts;
+    WindowVertex tri[3];
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t k = idx[i];
+        tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], sv.clip[3][k]};
+    }
+    const std::int64_t area2 = signed_area2(tri[0], tri[1], tri[2]);
+    const bool front = (area2 > 0) != (draw.front_face == FrontFace::CW);
+    if (area2 == 0 || culled(draw, front)) {  // zero area: no pixels (pipeline.md 4)
+        ++stats.triangles_culled;
+        return 0;
+    }
+    ++stats.triangles_drawn;
+    float* const* side = ctx.two_sided && !front ? sv.back : sv.front;
+    // Flat shading takes the provoking (last) vertex.
+    float rgba[3][4];
+    const float* colors[3] = {rgba[0], rgba[1], rgba[2]};
+    if (ctx.smooth) {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 4; ++j) rgba[i][j] = side[j][idx[i]];
+    } else {
+        for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
+    }
+    return setup_triangle(tri, area2, colors, rgba[2], ctx.smooth, ctx.viewport, out[0]) ? 1 : 0;
+}
+
+}  // namespace
+
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats) {
     const DrawSetup& draw = *ctx.draw;
     const ShadedVertices& sv = *ctx.verts;
     const std::array<std::uint32_t, 3> idx = triangle_vertices(draw.primitives, t);
+    if (sv.outcode) {
+        const std::uint32_t c0 = sv.outcode[idx[0]], c1 = sv.outcode[idx[1]], c2 = sv.outcode[idx[2]];
+        const std::uint32_t code_or = c0 | c1 | c2;
+        if (code_or & kClipNonFinite) {  // pipeline.md 3: dropped and counted
+            ++stats.triangles_dropped;
+            return 0;
+        }
+        if ((c0 & c1 & c2) != 0) {  // entirely outside one plane
+            ++stats.triangles_clipped;
+            ++stats.triangles_rejected;
+            return 0;
+        }
+        if ((code_or & kRealClipMask) == 0) return setup_unclipped(ctx, idx, out, stats);
+    }
 
     ClipVertex poly[kMaxClipVertices];
     std::uint32_t code_and = ~0u, code_or = 0;

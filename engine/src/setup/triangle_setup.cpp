@@ -45,17 +45,23 @@ AttributePlane make_plane(const double px[3], const double py[3], const double v
 
 // Exact coverage of the pixel box (inside one aligned 8x8 block) by the
 // record's edges: bit 8 r + c is pixel (bx + c, by + r).
+// Branch-free: whether a center is covered is data, not control flow.
 std::uint64_t block_coverage(const TriangleRecord& t) {
     const int bx = t.x0 & ~7, by = t.y0 & ~7;
     std::uint64_t mask = 0;
+    const std::int64_t step[3] = {std::int64_t(t.edge[0].a) * kSubpixelOne, std::int64_t(t.edge[1].a) * kSubpixelOne,
+                                  std::int64_t(t.edge[2].a) * kSubpixelOne};
     for (int y = t.y0; y < t.y1; ++y) {
         std::int64_t e[3];
         for (int i = 0; i < 3; ++i)
             e[i] = edge_at(t.edge[i], std::int64_t(t.x0) * kSubpixelOne, std::int64_t(y) * kSubpixelOne);
-        for (int x = t.x0; x < t.x1; ++x) {
-            if ((e[0] | e[1] | e[2]) >= 0) mask |= std::uint64_t(1) << (8 * (y - by) + (x - bx));
-            for (int i = 0; i < 3; ++i) e[i] += std::int64_t(t.edge[i].a) * kSubpixelOne;
+        std::uint64_t row = 0;
+        for (int x = t.x0 - bx; x < t.x1 - bx; ++x) {
+            // The sign bit of e0 | e1 | e2 is set iff some edge is negative.
+            row |= (~std::uint64_t(e[0] | e[1] | e[2]) >> 63) << x;
+            for (int i = 0; i < 3; ++i) e[i] += step[i];
         }
+        mask |= row << (8 * (y - by));
     }
     return mask;
 }

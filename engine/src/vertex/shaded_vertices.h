@@ -5,6 +5,7 @@
 #include <tessera/state.h>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace tessera::detail {
 
@@ -20,6 +21,14 @@ struct ShadedVertices {
     float* front[4] = {};        // front color r, g, b, a; rgb clamped to [0,1]
     float* back[4] = {};         // back color (two-sided lighting only, else null)
     float* clip_dist[kMaxClipPlanes] = {};  // p . v_e per enabled user plane (others null)
+
+    // Written by window_vertices (setup/window_vertices.h) when not null:
+    // the outcode and the snapped window position of each vertex. Null:
+    // primitive setup computes them per triangle.
+    std::uint32_t* outcode = nullptr;
+    std::int32_t* window_x = nullptr;
+    std::int32_t* window_y = nullptr;
+    float* window_z = nullptr;
 };
 
 }  // namespace tessera::detail
