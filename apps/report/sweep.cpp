@@ -17,11 +17,11 @@ Knob device_knob(std::string value, std::function<void(DeviceOptions&)> f) {
 }
 
 // The most precise settings, for the reference of scene files: smooth
-// shading, the scalar kernels, one thread.
+// shading, tessera's pipeline with the vertex stage in double precision,
+// scalar, one thread (DeviceOptions::precise_reference).
 RenderConfig precise_config() {
     RenderConfig c;
-    c.device.simd = SimdLevel::Scalar;
-    c.device.threads = 1;
+    c.device.precise_reference = true;
     return c;
 }
 
@@ -95,8 +95,24 @@ std::vector<KnobFamily> knob_families(bool quick) {
     KnobFamily tiles{"tile_size", {}};
     for (int t : {16, 32, 64, 128, 256}) tiles.values.push_back(device_knob(std::to_string(t), [t](DeviceOptions& d) { d.tile_size = t; }));
     f.push_back(tiles);
-    // Later: {"shading", {{"gouraud", ...}, {"phong", ...}}}, {"interpolation", {{"perspective", ...},
-    // {"affine", ...}}}, {"fast_math", ...}, {"subpixel_bits", {{"4", ...}, {"8", ...}}}.
+
+    // The speed knobs of DeviceOptions (defaults first: perspective, exact, 8).
+    f.push_back({"interpolation",
+                 {device_knob("perspective",
+                              [](DeviceOptions& d) { d.interpolation = Interpolation::PerspectiveCorrect; }),
+                  device_knob("affine", [](DeviceOptions& d) { d.interpolation = Interpolation::Affine; })}});
+    f.push_back({"fast_math",
+                 {device_knob("exact", [](DeviceOptions&) {}),
+                  device_knob("rsqrt_newton", [](DeviceOptions& d) { d.fast_rsqrt = FastRsqrt::NewtonStep; }),
+                  device_knob("rsqrt_raw", [](DeviceOptions& d) { d.fast_rsqrt = FastRsqrt::Raw; }),
+                  device_knob("pow_fast", [](DeviceOptions& d) { d.fast_pow = true; }),
+                  device_knob("rsqrt_raw+pow_fast", [](DeviceOptions& d) {
+                      d.fast_rsqrt = FastRsqrt::Raw;
+                      d.fast_pow = true;
+                  })}});
+    f.push_back({"subpixel_bits",
+                 {device_knob("8", [](DeviceOptions& d) { d.subpixel_bits = 8; }),
+                  device_knob("4", [](DeviceOptions& d) { d.subpixel_bits = 4; })}});
     return f;
 }
 

@@ -1,10 +1,9 @@
 // The accuracy/speed sweep of tessera-report: scenes, knobs, measurements.
 //
 // A knob is one entry of a table: a family name, a value label and a
-// function that changes a RenderConfig. Engine features that come later plug
-// in the same way: a per-pixel (Phong) shading switch, affine interpolation,
-// fast rsqrt/pow or 4-bit subpixels would each be a KnobFamily whose values
-// set a DeviceOptions field or patch the DrawState (RenderConfig::state_patches).
+// function that changes a RenderConfig: a DeviceOptions field (one device
+// per knob setting) or a patch of every object's DrawState
+// (RenderConfig::state_patches).
 #pragma once
 
 #include "image_compare.h"
@@ -35,8 +34,9 @@ struct KnobFamily {
     bool needs_procedural = false;  // only meaningful on the procedural scenes (tessellation)
 };
 
-// The families available through the public API today: tessellation, shade
-// model, SIMD level (those the CPU has), thread count, tile size.
+// The families: tessellation, shade model, SIMD level (those the CPU has),
+// thread count, tile size, and DeviceOptions' speed knobs: interpolation,
+// fast math (rsqrt, pow), subpixel bits.
 std::vector<KnobFamily> knob_families(bool quick);
 
 struct SceneCase {

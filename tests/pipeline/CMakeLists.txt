@@ -6,3 +6,5 @@ if(TARGET tessera-dump)
   target_compile_definitions(tessera_dump_cli_test PRIVATE TESSERA_DUMP_EXE="$<TARGET_FILE:tessera-dump>")
   add_dependencies(tessera_dump_cli_test tessera-dump)
 endif()
+# DeviceOptions' speed knobs that move pixels: affine interpolation, 4-bit subpixels.
+tessera_test(tessera_speed_knobs_test SOURCES speed_knobs_test.cpp LIBS tessera_engine)

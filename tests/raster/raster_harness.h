@@ -101,8 +101,9 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
             v.window_y = ws.y.data();
             v.window_z = ws.z.data();
             const SimdLevel level = o.level == SimdLevel::Auto ? detect_simd_level() : o.level;
-            detail::window_vertices_for(level)(detail::make_window_params(td.verts->planes, fb.width(), fb.height()),
-                                               0, v.count, v);
+            detail::window_vertices_for(level)(
+                detail::make_window_params(td.verts->planes, fb.width(), fb.height(), td.setup.subpixel_bits), 0,
+                v.count, v);
         }
         td.setup.draw_index = std::uint32_t(d);
         td.setup.two_sided = td.verts->two_sided;

@@ -4,6 +4,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/tessera_reference.cmake)
 
 tessera_test(reference_analytic_test SOURCES analytic_reference_test.cpp accuracy_order_test.cpp
   LIBS tessera_reference)
+# The double-precision reference pipeline and the fast-math knobs against it.
+tessera_test(reference_precise_test SOURCES precise_reference_test.cpp LIBS tessera_reference)
 
 # tessera-report --quick end to end (only where the tools are built).
 if(TARGET tessera-report)

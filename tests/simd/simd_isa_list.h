@@ -18,17 +18,18 @@ struct IsaCopy {
     void (*run_ops)(const OpInputs&, OpOutputs&);
     void (*run_memory)(const float*, const float*, const float*, MemoryOutputs&);
     void (*run_math)(const MathArrays&);
+    void (*run_fast_math)(const FastMathArrays&);
 };
 
 inline const IsaCopy kIsaCopies[] = {
     {"scalar", 1, isa_scalar::lane_width, isa_scalar::fused_fma, isa_scalar::run_ops, isa_scalar::run_memory,
-     isa_scalar::run_math},
+     isa_scalar::run_math, isa_scalar::run_fast_math},
     {"sse4", 2, isa_sse4::lane_width, isa_sse4::fused_fma, isa_sse4::run_ops, isa_sse4::run_memory,
-     isa_sse4::run_math},
+     isa_sse4::run_math, isa_sse4::run_fast_math},
     {"avx2", 3, isa_avx2::lane_width, isa_avx2::fused_fma, isa_avx2::run_ops, isa_avx2::run_memory,
-     isa_avx2::run_math},
+     isa_avx2::run_math, isa_avx2::run_fast_math},
     {"avx512", 4, isa_avx512::lane_width, isa_avx512::fused_fma, isa_avx512::run_ops, isa_avx512::run_memory,
-     isa_avx512::run_math},
+     isa_avx512::run_math, isa_avx512::run_fast_math},
 };
 
 inline bool cpu_runs(const IsaCopy& isa) {

@@ -183,6 +183,46 @@ TEST(SimdMathAcrossWidths, ScalarAndSse4AreBitIdentical) {
     }
 }
 
+// The approximations behind DeviceOptions::fast_pow and fast_rsqrt, with the
+// bounds math.h and device.h state (relative errors; measured figures printed).
+TEST_P(SimdMath, FastApproximationsMeetTheirBounds) {
+    const IsaCopy& isa = GetParam();
+    TESSERA_SKIP_UNLESS_CPU_RUNS(isa);
+    constexpr std::size_t n = 1 << 18;
+    std::vector<float> x(n), lg(n), ex(n), rs(n);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (std::size_t k = 0; k < n; ++k) {
+        // Normal floats over the whole range, a quarter of them near 1.
+        x[k] = k % 4 ? std::ldexp(1.0f + unit(rng), int(rng() % 253) - 126) : 1.0f + (unit(rng) - 0.5f) * 0.1f;
+    }
+    isa.run_fast_math({x.data(), lg.data(), ex.data(), rs.data(), int(n)});
+    double worst_log = 0, worst_rsqrt = 0;
+    const double rsqrt_bound = isa.level >= 4 ? std::ldexp(1.0, -14) : 1.5 * std::ldexp(1.0, -12);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double exact = std::log2(double(x[k]));
+        const double err = std::fabs(lg[k] - exact);
+        ASSERT_LE(err, 4.0e-4 * std::fabs(exact) + 1e-6) << "log2_fast(" << x[k] << ") = " << lg[k];
+        if (std::fabs(exact) > 1e-3) worst_log = std::max(worst_log, err / std::fabs(exact));
+        const double r = 1.0 / std::sqrt(double(x[k]));
+        const double rel = std::fabs(rs[k] - r) / r;
+        worst_rsqrt = std::max(worst_rsqrt, rel);
+        ASSERT_LE(rel, rsqrt_bound) << "rsqrt_approx(" << x[k] << ") = " << rs[k];
+    }
+    // exp2_fast over [-126, 127].
+    for (std::size_t k = 0; k < n; ++k) x[k] = -126.0f + 253.0f * unit(rng);
+    isa.run_fast_math({x.data(), lg.data(), ex.data(), rs.data(), int(n)});
+    double worst_exp = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double exact = std::exp2(double(x[k]));
+        const double rel = std::fabs(ex[k] - exact) / exact;
+        worst_exp = std::max(worst_exp, rel);
+        ASSERT_LE(rel, 1.05e-4) << "exp2_fast(" << x[k] << ") = " << ex[k];
+    }
+    std::printf("[%s] log2_fast: max relative error %.2e; exp2_fast: %.2e; rsqrt_approx: %.2e\n", isa.name,
+                worst_log, worst_exp, worst_rsqrt);
+}
+
 INSTANTIATE_TEST_SUITE_P(Isa, SimdMath, testing::ValuesIn(kIsaCopies), isa_name);
 
 }  // namespace

@@ -125,4 +125,13 @@ void run_math(const MathArrays& arrays) {
     }
 }
 
+void run_fast_math(const FastMathArrays& arrays) {
+    for (int k = 0; k + W <= arrays.n; k += W) {
+        const VF x = VF::loadu(arrays.x + k);
+        storeu(arrays.log2_x + k, log2_fast(x));
+        storeu(arrays.exp2_x + k, exp2_fast(x));
+        storeu(arrays.rsqrt_x + k, rsqrt_approx(x));
+    }
+}
+
 }  // namespace tessera::simd_test::TESSERA_ISA_NS

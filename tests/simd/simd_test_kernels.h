@@ -53,6 +53,15 @@ struct MathArrays {
     int n;
 };
 
+// The approximations of the speed knobs: log2_fast, exp2_fast, rsqrt_approx.
+struct FastMathArrays {
+    const float* x;
+    float* log2_x;
+    float* exp2_x;
+    float* rsqrt_x;
+    int n;
+};
+
 #define TESSERA_SIMD_TEST_DECLARE(ns)                                                      \
     namespace ns {                                                                         \
     int lane_width();                                                                      \
@@ -61,6 +70,7 @@ struct MathArrays {
     void run_memory(const float* records4, const float* records3, const float* strided,   \
                     MemoryOutputs& out);                                                   \
     void run_math(const MathArrays& arrays);                                               \
+    void run_fast_math(const FastMathArrays& arrays);                                      \
     }
 TESSERA_SIMD_TEST_DECLARE(isa_scalar)
 TESSERA_SIMD_TEST_DECLARE(isa_sse4)

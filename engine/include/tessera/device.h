@@ -33,6 +33,18 @@ namespace tessera {
 enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2, AVX512 };
 TESSERA_API const char* to_string(SimdLevel level);
 
+/// How colors (and other attributes) are interpolated across a triangle.
+/// PerspectiveCorrect is what pipeline.md requires; Affine (linear in window
+/// space, one division per pixel less) is a speed knob outside the spec,
+/// wrong on surfaces tilted away from the screen.
+enum class Interpolation : std::uint8_t { PerspectiveCorrect, Affine };
+
+/// 1/sqrt in the vertex stage (normals, light and half vectors): Off is the
+/// correctly rounded sqrt and a division; NewtonStep the CPU's rsqrt
+/// instruction (12 bits; 14 on AVX-512) refined by one Newton-Raphson step;
+/// Raw the instruction alone. Speed knobs outside the spec.
+enum class FastRsqrt : std::uint8_t { Off, NewtonStep, Raw };
+
 struct DeviceOptions {
     int threads = 0;          ///< worker threads; 0 = all cores
     int tile_size = 64;       ///< square screen tiles, a power of two in 16..256
@@ -40,6 +52,23 @@ struct DeviceOptions {
     /// Run every draw through the generic kernels instead of the variants
     /// specialized for its state (for measuring what specialization buys).
     bool generic_kernels = false;
+
+    /// Speed against accuracy (tessera-report measures each; defaults are the
+    /// spec's behaviour). Results are defined at every SIMD level.
+    Interpolation interpolation = Interpolation::PerspectiveCorrect;
+    FastRsqrt fast_rsqrt = FastRsqrt::Off;
+    /// pow of the specular and spot factors through short polynomials
+    /// (log2 and exp2 of degree 3; measured error in simd/math.h).
+    bool fast_pow = false;
+    /// Snap grid of window positions: 8 (1/256 pixel, the spec's minimum and
+    /// llvmpipe's) or 4 (1/16 pixel: coarser, outside the spec). Coverage
+    /// stays watertight at both.
+    int subpixel_bits = 8;
+    /// The precise reference: vertex shading (transform and lighting) in
+    /// double precision, scalar raster kernels, one thread. Overrides simd,
+    /// threads, arena and the speed knobs above (exact math, perspective-
+    /// correct, 8 subpixel bits). For measuring the error of everything else.
+    bool precise_reference = false;
     /// Optional caller-owned oneTBB arena: if set, workers run in it and
     /// `threads` is ignored. It must outlive the Device.
     tbb::task_arena* arena = nullptr;

@@ -55,6 +55,24 @@ int checked_tile_size(int t) {
     return t;
 }
 
+// The options a device runs with: validated, and with precise_reference
+// applied (it overrides the level, the threads and every speed knob).
+DeviceOptions effective_options(DeviceOptions o) {
+    if (o.subpixel_bits != 4 && o.subpixel_bits != 8)
+        throw Error("DeviceOptions.subpixel_bits = " + std::to_string(o.subpixel_bits) + ": must be 4 or 8");
+    if (o.precise_reference) {
+        o.simd = SimdLevel::Scalar;
+        o.threads = 1;
+        o.arena = nullptr;
+        o.generic_kernels = false;
+        o.interpolation = Interpolation::PerspectiveCorrect;
+        o.fast_rsqrt = FastRsqrt::Off;
+        o.fast_pow = false;
+        o.subpixel_bits = 8;
+    }
+    return o;
+}
+
 SimdLevel resolve_level(SimdLevel requested) {
     const SimdLevel best = detect_simd_level();
     if (requested == SimdLevel::Auto) return best;
@@ -86,9 +104,10 @@ struct Device::Impl {
     std::vector<std::uint8_t> shadow_color;
     std::optional<Framebuffer> shadow;
 
-    explicit Impl(const DeviceOptions& o)
+    explicit Impl(const DeviceOptions& options) : Impl(effective_options(options), 0) {}
+    Impl(const DeviceOptions& o, int)
         : level(resolve_level(o.simd)), tile_size(checked_tile_size(o.tile_size)),
-          arena(o.arena), processor(level, tile_size, o.generic_kernels) {
+          arena(o.arena), processor(level, tile_size, o) {
         if (o.threads < 0) throw Error("DeviceOptions.threads must be >= 0 (0 = all cores)");
         if (!arena) {
             owned_arena.emplace(o.threads > 0 ? o.threads : tbb::info::default_concurrency());

@@ -91,8 +91,10 @@ void add(FrameStats& into, const FrameStats& s) {
 
 }  // namespace
 
-FrameProcessor::FrameProcessor(SimdLevel level, int tile_size, bool generic_kernels)
-    : level_(level), tile_size_(tile_size), generic_kernels_(generic_kernels) {}
+FrameProcessor::FrameProcessor(SimdLevel level, int tile_size, const DeviceOptions& options)
+    : level_(level), tile_size_(tile_size), generic_kernels_(options.generic_kernels), knobs_(options) {
+    knobs_.arena = nullptr;  // not ours to keep
+}
 
 FrameStats& FrameProcessor::local_stats() {
     const int slot = tbb::this_task_arena::current_thread_index();
@@ -107,7 +109,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     if (stats_slots_.size() < slots) stats_slots_.resize(slots);
     for (StatsSlot& s : stats_slots_) s.stats = FrameStats{};
     bins_.begin_frame(TargetInfo{target.width(), target.height(), tile_size_});
-    const VertexKernels kernels = vertex_kernels_for(level_);
+    const VertexKernels kernels = knobs_.precise_reference ? vertex_kernels_reference() : vertex_kernels_for(level_);
     const WindowVerticesFn window_vertices = window_vertices_for(level_);
 
     // Per-draw records live in the arena (no allocation once warmed up).
@@ -119,6 +121,8 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         const Draw& draw = frame.draws[d];
         DrawWork* w = new (&work[d]) DrawWork{};
         w->setup = make_draw_setup(draw, static_cast<std::uint32_t>(d));
+        w->setup.affine = knobs_.interpolation == Interpolation::Affine;
+        w->setup.subpixel_bits = knobs_.subpixel_bits;
         w->triangles = triangle_count(w->setup.primitives);
         w->rejected = draw_outside_view(draw);
         if (w->rejected) {
@@ -133,14 +137,21 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         }
         w->uniforms = make_vertex_uniforms(draw.state);
         w->uniforms.force_generic = generic_kernels_;
-        w->window = make_window_params(draw.state.clip_plane_count, target.width(), target.height());
+        w->window = make_window_params(draw.state.clip_plane_count, target.width(), target.height(),
+                                       knobs_.subpixel_bits);
+        w->uniforms.fast_rsqrt = knobs_.fast_rsqrt;
+        w->uniforms.fast_pow = knobs_.fast_pow;
         w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
         allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
         block_total += vertex_blocks(*w);
-        if (kernel_names)
+        if (kernel_names) {
+            const std::string vertex = knobs_.precise_reference
+                                           ? std::string("reference_double")
+                                           : std::string(vertex_kernel_name(w->uniforms)) + vertex_math_name(w->uniforms);
             stats.draw_kernels.push_back(
-                std::string("vertex=") + vertex_kernel_name(w->uniforms) + " " +
+                "vertex=" + vertex + " " +
                 raster_kernel_name(pixel_state_of(w->setup, target.depth() != nullptr), generic_kernels_));
+        }
     }
 
     // 1. Vertex shading: every block of every draw is one task.

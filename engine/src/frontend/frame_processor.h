@@ -19,9 +19,10 @@ namespace tessera::detail {
 
 class FrameProcessor {
 public:
-    // generic_kernels: DeviceOptions::generic_kernels (no state-specialized
-    // vertex or raster variants).
-    FrameProcessor(SimdLevel level, int tile_size, bool generic_kernels = false);
+    // From `options`: generic_kernels (no state-specialized vertex or raster
+    // variants), the speed knobs and precise_reference (already applied to
+    // `level` by the device; here it picks the double vertex kernel).
+    FrameProcessor(SimdLevel level, int tile_size, const DeviceOptions& options = {});
 
     // Draws `frame` into `target`; must be called inside the worker arena.
     // kernel_names: fill stats.draw_kernels (only when the caller asked for
@@ -39,6 +40,7 @@ private:
     SimdLevel level_;
     int tile_size_;
     bool generic_kernels_;
+    DeviceOptions knobs_;
     std::vector<StatsSlot> stats_slots_;
     Arena arena_;  // shaded vertices and per-draw setup, reset each frame
     FrameBins bins_;

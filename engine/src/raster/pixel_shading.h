@@ -22,6 +22,10 @@ struct State {
         if constexpr (V.generic) return ps.smooth;
         else return V.smooth;
     }
+    static bool perspective(const PixelState& ps) {
+        if constexpr (V.generic) return ps.perspective;
+        else return V.perspective;
+    }
     static BlendMode blend(const PixelState& ps) {
         if constexpr (V.generic) return ps.blend;
         else return V.blend;
@@ -85,10 +89,14 @@ std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const Blo
             if (S::depth_write(ps)) L::fstore(depth + o, L::fselect(live, z, d));
         }
         L::F c[4];
-        if (S::smooth(ps)) {
+        if (S::smooth(ps) && S::perspective(ps)) {
             // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
             const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bv.q, t.q, fr, fc));
             for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::mul(plane_at(bv.color[k], t.color[k], fr, fc), inv_q));
+        } else if (S::smooth(ps)) {
+            // Affine: setup made q = 1, so c itself is linear in window space
+            // (the same bytes as dividing by 1, without the division).
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(plane_at(bv.color[k], t.color[k], fr, fc));
         } else {
             for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bv.color[k]));
         }

@@ -5,6 +5,7 @@ namespace tessera::detail {
 PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
     PixelState ps;
     ps.smooth = d.shade_model == ShadeModel::Smooth;
+    ps.perspective = !d.affine;
     ps.depth_test = d.depth_test && has_depth_buffer;  // no depth buffer: the test always passes, nothing is written
     ps.depth_write = d.depth_write;
     ps.depth_func = d.depth_func;
@@ -19,6 +20,7 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
         return v;
     }
     v.smooth = ps.smooth;
+    v.perspective = ps.smooth && ps.perspective;
     v.blend = ps.blend;
     if (!ps.depth_test) v.depth = DepthVariant::Off;
     else if (ps.depth_write && ps.depth_func == CompareFunc::Less) v.depth = DepthVariant::LessWrite;
@@ -30,7 +32,7 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
 std::string raster_kernel_name(const PixelState& ps, bool generic) {
     const KernelVariant v = kernel_variant(ps, generic);
     if (v.generic) return "raster=generic";
-    std::string s = v.smooth ? "raster=smooth" : "raster=flat";
+    std::string s = !v.smooth ? "raster=flat" : v.perspective ? "raster=smooth" : "raster=smooth_affine";
     switch (v.depth) {
         case DepthVariant::Off: s += "/depth_off"; break;
         case DepthVariant::LessWrite: s += "/depth_less_write"; break;

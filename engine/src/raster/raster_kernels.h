@@ -26,6 +26,7 @@ namespace tessera::detail {
 // What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
+    bool perspective = true;  // smooth colors divided by q (false: DeviceOptions' affine, where q = 1)
     bool depth_test = true;  // false: no depth read or write (also without a depth buffer)
     bool depth_write = true;
     CompareFunc depth_func = CompareFunc::Less;
@@ -42,12 +43,13 @@ enum class DepthVariant : std::uint8_t { Off, LessWrite, LEqualWrite, Runtime };
 struct KernelVariant {
     bool generic = false;
     bool smooth = true;
+    bool perspective = true;  // smooth only
     BlendMode blend = BlendMode::None;
     DepthVariant depth = DepthVariant::LessWrite;
 };
 
 KernelVariant kernel_variant(const PixelState& ps, bool generic);
-// "raster=smooth/depth_less_write/blend_none", or "raster=generic".
+// "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat), or "raster=generic".
 std::string raster_kernel_name(const PixelState& ps, bool generic);
 
 // The pixels of one tile: [x0, x1) x [y0, y1), rows bottom first.

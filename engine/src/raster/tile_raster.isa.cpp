@@ -164,7 +164,7 @@ BlockValues block_values(const TriangleRecord& t, const PixelState& ps, int bx, 
     BlockValues bv;
     z_at = S::depth_test(ps) ? at(t.z) : 0.0;
     bv.z = float(z_at);
-    bv.q = smooth ? float(at(t.q)) : 1.0f;
+    bv.q = smooth && S::perspective(ps) ? float(at(t.q)) : 1.0f;
     for (int k = 0; k < 4; ++k) bv.color[k] = smooth ? float(at(t.color[k])) : float(t.color[k].v0);
     return bv;
 }
@@ -276,34 +276,36 @@ std::uint64_t draw_triangles(const TriangleRecord* records, const std::uint64_t*
     return written;
 }
 
-template <bool Smooth, BlendMode Blend>
+template <bool Smooth, bool Perspective, BlendMode Blend>
 DrawTrianglesFn select_depth(DepthVariant d) {
+    constexpr auto variant = [](DepthVariant depth) {
+        return KernelVariant{false, Smooth, Perspective, Blend, depth};
+    };
     switch (d) {
-        case DepthVariant::Off: return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::Off}>;
-        case DepthVariant::LessWrite:
-            return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::LessWrite}>;
-        case DepthVariant::LEqualWrite:
-            return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::LEqualWrite}>;
+        case DepthVariant::Off: return &draw_triangles<variant(DepthVariant::Off)>;
+        case DepthVariant::LessWrite: return &draw_triangles<variant(DepthVariant::LessWrite)>;
+        case DepthVariant::LEqualWrite: return &draw_triangles<variant(DepthVariant::LEqualWrite)>;
         case DepthVariant::Runtime: break;
     }
-    return &draw_triangles<KernelVariant{false, Smooth, Blend, DepthVariant::Runtime}>;
+    return &draw_triangles<variant(DepthVariant::Runtime)>;
 }
 
-template <bool Smooth>
+template <bool Smooth, bool Perspective>
 DrawTrianglesFn select_blend(const KernelVariant& v) {
     switch (v.blend) {
-        case BlendMode::Alpha: return select_depth<Smooth, BlendMode::Alpha>(v.depth);
-        case BlendMode::Add: return select_depth<Smooth, BlendMode::Add>(v.depth);
+        case BlendMode::Alpha: return select_depth<Smooth, Perspective, BlendMode::Alpha>(v.depth);
+        case BlendMode::Add: return select_depth<Smooth, Perspective, BlendMode::Add>(v.depth);
         case BlendMode::None: break;
     }
-    return select_depth<Smooth, BlendMode::None>(v.depth);
+    return select_depth<Smooth, Perspective, BlendMode::None>(v.depth);
 }
 
 }  // namespace
 
 DrawTrianglesFn select_draw_triangles(const KernelVariant& v) {
-    if (v.generic) return &draw_triangles<KernelVariant{true, true, BlendMode::None, DepthVariant::Runtime}>;
-    return v.smooth ? select_blend<true>(v) : select_blend<false>(v);
+    if (v.generic) return &draw_triangles<KernelVariant{true, true, true, BlendMode::None, DepthVariant::Runtime}>;
+    if (!v.smooth) return select_blend<false, false>(v);
+    return v.perspective ? select_blend<true, true>(v) : select_blend<true, false>(v);
 }
 
 }  // namespace tessera::detail::TESSERA_ISA_NS

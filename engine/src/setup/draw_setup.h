@@ -25,6 +25,11 @@ struct DrawSetup {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     BlendMode blend = BlendMode::None;
+
+    // Device knobs (DeviceOptions): screen-linear instead of perspective-
+    // correct attributes; the snap grid (raster_limits.h).
+    bool affine = false;
+    int subpixel_bits = 8;
 };
 
 }  // namespace tessera::detail

@@ -33,11 +33,12 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     PrimitiveContext ctx;
     ctx.draw = &draw;
     ctx.verts = &verts;
-    const WindowParams wp = make_window_params(draw.clip_plane_count, width, height);
+    const WindowParams wp = make_window_params(draw.clip_plane_count, width, height, draw.subpixel_bits);
     ctx.viewport = wp.viewport;
     ctx.clip_space = wp.clip_space;
     ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;
     ctx.smooth = draw.shade_model == ShadeModel::Smooth;
+    ctx.affine = draw.affine;
     return ctx;
 }
 
@@ -53,7 +54,8 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
     WindowVertex tri[3];
     for (int i = 0; i < 3; ++i) {
         const std::size_t k = idx[i];
-        tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], sv.clip[3][k]};
+        // Affine interpolation weighs every vertex 1 (as on the clip path below).
+        tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], ctx.affine ? 1.0f : sv.clip[3][k]};
     }
     const std::int64_t area2 = signed_area2(tri[0], tri[1], tri[2]);
     const bool front = (area2 > 0) != (draw.front_face == FrontFace::CW);
@@ -148,6 +150,9 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
             return 0;
         }
         wv[i] = to_window(p[0], p[1], p[2], p[3], ctx.viewport);
+        // Affine interpolation: every vertex weighs the same (q = 1), so the
+        // planes are linear in window space (the kernel skips the division).
+        if (ctx.affine) wv[i].w = 1.0f;
     }
 
     // The polygon is convex: a fan from vertex 0 keeps its winding.

@@ -26,6 +26,7 @@ struct PrimitiveContext {
     ClipSpace clip_space;
     bool two_sided = false;  // back-facing triangles take verts->back
     bool smooth = true;
+    bool affine = false;  // DrawSetup::affine
 };
 
 PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVertices& verts, int width, int height);

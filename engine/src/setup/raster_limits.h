@@ -6,6 +6,11 @@
 // (i, j) has its center at the integer point (256 i, 256 j). Snapped
 // coordinates are int32; edge functions are evaluated exactly in int64.
 //
+// DeviceOptions::subpixel_bits = 4 snaps to 1/16 pixel instead, keeping the
+// 1/256 units: X = round_to_nearest_even((x_w - 0.5) * 16) * 16. Those are a
+// subset of the 8-bit grid values with |X| <= M as well (the clamp bound is
+// M / 16 * 16), so every bound below, and the fill rule, hold unchanged.
+//
 // Guard band: a triangle whose vertices all lie within
 //   -kGuardBandPixels <= x_w <= width + kGuardBandPixels  (same for y)
 // is rasterized without x/y clipping (the rasterizer scissors it to the
@@ -39,6 +44,8 @@ namespace tessera::detail {
 
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;  // 256 per pixel
+inline constexpr int kMinSubpixelBits = 4;  // the coarse grid of DeviceOptions::subpixel_bits
+static_assert(kMinSubpixelBits <= kSubpixelBits);
 
 inline constexpr std::int64_t kMaxViewport = 16384;  // Framebuffer's maximum width/height
 inline constexpr std::int64_t kMaxSnapped = std::int64_t(1) << 29;

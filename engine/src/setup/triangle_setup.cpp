@@ -9,8 +9,9 @@
 
 namespace tessera::detail {
 
-Viewport make_viewport(int width, int height) {
+Viewport make_viewport(int width, int height, int subpixel_bits) {
     Viewport vp;
+    vp.subpixel_bits = subpixel_bits;
     vp.width = width;
     vp.height = height;
     vp.half_width = float(width) * 0.5f;
@@ -24,11 +25,13 @@ namespace {
 // integer multiples of 256. Default FP rounding = nearest, ties to even.
 // The clamp is a safety net only: vertices within the guard band are far
 // inside it (raster_limits.h), but it keeps a numerically degenerate clip
-// result from overflowing the conversion.
-std::int32_t snap(float window_coord) {
-    constexpr float kLimit = float(kMaxSnapped);
-    const float s = std::nearbyint((window_coord - 0.5f) * float(kSubpixelOne));
-    return static_cast<std::int32_t>(std::clamp(s, -kLimit, kLimit));
+// result from overflowing the conversion. With fewer subpixel bits the
+// coordinate is rounded to that coarser grid and kept in 1/256 units.
+std::int32_t snap(float window_coord, int subpixel_bits) {
+    const int coarse = kSubpixelBits - subpixel_bits;  // 0 or 4
+    const float limit = float(kMaxSnapped >> coarse);
+    const float s = std::nearbyint((window_coord - 0.5f) * float(1 << subpixel_bits));
+    return static_cast<std::int32_t>(std::clamp(s, -limit, limit)) * (1 << coarse);
 }
 
 // Plane through three (x, y, value) points, in pixel units, with its origin
@@ -75,7 +78,7 @@ WindowVertex to_window(float x, float y, float z, float w, const Viewport& vp) {
     const float xw = (x / w + 1.0f) * vp.half_width;
     const float yw = (y / w + 1.0f) * vp.half_height;
     const float zw = (z / w + 1.0f) * 0.5f;
-    return WindowVertex{snap(xw), snap(yw), zw, w};
+    return WindowVertex{snap(xw, vp.subpixel_bits), snap(yw, vp.subpixel_bits), zw, w};
 }
 
 EdgeFunction make_edge(std::int32_t px, std::int32_t py, std::int32_t qx, std::int32_t qy) {

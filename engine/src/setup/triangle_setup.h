@@ -3,6 +3,7 @@
 // bounding box and attribute planes.
 #pragma once
 
+#include "setup/raster_limits.h"
 #include "setup/triangle_record.h"
 
 #include <cstdint>
@@ -12,13 +13,15 @@ namespace tessera::detail {
 struct Viewport {
     int width = 0, height = 0;
     float half_width = 0.0f, half_height = 0.0f;  // width / 2, height / 2 (exact in float)
+    int subpixel_bits = kSubpixelBits;            // snap grid: 8, or 4 (DeviceOptions::subpixel_bits)
 };
 
-Viewport make_viewport(int width, int height);
+Viewport make_viewport(int width, int height, int subpixel_bits = kSubpixelBits);
 
 // A vertex after perspective division and snapping.
 struct WindowVertex {
     std::int32_t x, y;  // snapped: round_to_nearest_even((x_w - 0.5) * 256), pixel centers are integers * 256
+                        // (4 subpixel bits: round_to_nearest_even((x_w - 0.5) * 16) * 16)
     float z;            // z_w = (z_ndc + 1) / 2
     float w;            // clip w (> 0 after clipping)
 };

@@ -14,9 +14,9 @@ WindowVerticesFn window_vertices_for(SimdLevel level) {
     return &isa_scalar::window_vertices;
 }
 
-WindowParams make_window_params(int clip_plane_count, int width, int height) {
+WindowParams make_window_params(int clip_plane_count, int width, int height, int subpixel_bits) {
     WindowParams p;
-    p.viewport = make_viewport(width, height);
+    p.viewport = make_viewport(width, height, subpixel_bits);
     // |x_w| reaches width + kGuardBandPixels at x = g * w: g = 1 + 2 G / width.
     p.clip_space.guard_x = float(1.0 + 2.0 * double(kGuardBandPixels) / double(width));
     p.clip_space.guard_y = float(1.0 + 2.0 * double(kGuardBandPixels) / double(height));

@@ -48,7 +48,8 @@ TESSERA_FOR_EACH_ISA(TESSERA_DECLARE_WINDOW_KERNELS)
 // level must not be Auto.
 WindowVerticesFn window_vertices_for(SimdLevel level);
 
-// The parameters for a draw drawn into a width x height viewport.
-WindowParams make_window_params(int clip_plane_count, int width, int height);
+// The parameters for a draw drawn into a width x height viewport, snapped
+// to subpixel_bits (DeviceOptions::subpixel_bits).
+WindowParams make_window_params(int clip_plane_count, int width, int height, int subpixel_bits = kSubpixelBits);
 
 }  // namespace tessera::detail

@@ -26,12 +26,14 @@ using VI = simd::isa_lanes::vint;
 constexpr int N = VF::width;
 static_assert(kVertexPad % N == 0);
 
-// snap() of triangle_setup.cpp: round to nearest even of (c - 0.5) * 256,
-// clamped to +-kMaxSnapped (an integer, so clamping before rounding is the same).
-VI snap(VF window_coord) {
-    const VF limit{float(kMaxSnapped)}, neg_limit{-float(kMaxSnapped)};
-    const VF s = (window_coord - VF{0.5f}) * VF{float(kSubpixelOne)};
-    return round_to_int(min(max(s, neg_limit), limit));
+// snap() of triangle_setup.cpp: round to nearest even of (c - 0.5) * 2^bits,
+// clamped to +-kMaxSnapped >> coarse (an integer, so clamping before rounding
+// is the same), in 1/256 units: shifted left by coarse = 8 - bits.
+VI snap(VF window_coord, int bits) {
+    const int coarse = kSubpixelBits - bits;
+    const VF limit{float(kMaxSnapped >> coarse)}, neg_limit{-float(kMaxSnapped >> coarse)};
+    const VF s = (window_coord - VF{0.5f}) * VF{float(1 << bits)};
+    return round_to_int(min(max(s, neg_limit), limit)) << coarse;
 }
 
 }  // namespace
@@ -74,8 +76,8 @@ void window_vertices(const WindowParams& p, std::size_t first, std::size_t count
         const VF y = select(valid, VF::loadu(out.clip[1] + i), zero);
         const VF z = select(valid, VF::loadu(out.clip[2] + i), zero);
         const VF w = select(valid, VF::loadu(out.clip[3] + i), one);
-        storeu(out.window_x + i, snap((x / w + one) * hw));
-        storeu(out.window_y + i, snap((y / w + one) * hh));
+        storeu(out.window_x + i, snap((x / w + one) * hw, p.viewport.subpixel_bits));
+        storeu(out.window_y + i, snap((y / w + one) * hh, p.viewport.subpixel_bits));
         storeu(out.window_z + i, (z / w + one) * half);
     }
 }

@@ -10,6 +10,9 @@
 // feature in F is still decided at run time from the uniforms, so
 // kFeaturesGeneric runs every draw.
 //
+// M is the math policy (LightingMath): how 1/sqrt and pow are computed.
+// ExactMath is the spec's; the fast ones are DeviceOptions' speed knobs.
+//
 // Never NaN or inf for finite inputs: zero and tiny vectors normalize to
 // zero, attenuation denominators are clamped to >= FLT_MIN, pow results
 // above FLT_MAX saturate (so 0 * pow stays 0) and below 2^-64 are 0
@@ -28,14 +31,53 @@ inline namespace TESSERA_SIMD_ISA_NS {
 
 constexpr bool compiled(unsigned features, unsigned bit) { return (features & bit) != 0; }
 
+template <class V>
+inline V lighting_pow(V x, V y);
+template <class V>
+inline V lighting_pow_fast(V x, V y);
+
+// The math policy. Exact: correctly rounded sqrt and division, math.h's pow.
+// Fast (DeviceOptions::fast_rsqrt, fast_pow): the rsqrt instruction, with or
+// without one Newton-Raphson step y (3/2 - x/2 y^2) (unfused, so the levels
+// that share the instruction agree bit for bit), and math.h's short pow.
+template <FastRsqrt R = FastRsqrt::Off, bool FastPow = false>
+struct LightingMath {
+    static constexpr FastRsqrt rsqrt_mode = R;
+    template <class V>
+    static V inv_sqrt(V x) {
+        if constexpr (R == FastRsqrt::Off) {
+            return rsqrt(x);
+        } else {
+            const V y = rsqrt_approx(x);
+            if constexpr (R == FastRsqrt::Raw) return y;
+            else return y * (V(1.5f) - (V(0.5f) * x) * (y * y));
+        }
+    }
+    template <class V>
+    static V power(V x, V y) {
+        if constexpr (FastPow) return lighting_pow_fast(x, y);
+        else return lighting_pow(x, y);
+    }
+};
+using ExactMath = LightingMath<>;
+
+// v / |v| or zero, as normalize_or_zero (lane_vec.h), 1/sqrt from M (for
+// ExactMath the very same operations).
+template <class M, class V>
+inline Vec3<V> normalize_with(const Vec3<V>& v) {
+    const V len2 = dot(v, v);
+    const V s = select(cmp_ge(len2, V(FLT_MIN)) & is_finite(len2), M::inv_sqrt(len2), V(0.0f));
+    return v * s;
+}
+
 // Eye-space normal: the normal matrix, then the normalize mode of section 1.
-template <unsigned F, class V>
+template <unsigned F, class M = ExactMath, class V>
 inline Vec3<V> eye_normal(const VertexUniforms& u, const Vec3<V>& n_object) {
     const Vec3<V> n = transform3(floats(u.normal_matrix), n_object);
     switch (u.normalize) {
         case NormalizeMode::None: return n;
         case NormalizeMode::Rescale: return n * V(u.rescale);
-        case NormalizeMode::Normalize: return normalize_or_zero(n);
+        case NormalizeMode::Normalize: return normalize_with<M>(n);
     }
     return n;
 }
@@ -73,6 +115,16 @@ inline V lighting_pow(V x, V y) {
     return select(cmp_eq(y, V(0.0f)), V(1.0f), r);  // 0^0 = 1
 }
 
+// The same with math.h's short log2 and exp2 (fast_pow): x <= 0 gives 0
+// (log2_fast has no -inf), and 0^0 = 1.
+template <class V>
+inline V lighting_pow_fast(V x, V y) {
+    constexpr float kLog2Min = -64.0f;
+    const V t = y * log2_fast(x);
+    const V r = select(cmp_lt(t, V(kLog2Min)) | cmp_le(x, V(0.0f)), V(0.0f), exp2_fast(max(V(kLog2Min), t)));
+    return select(cmp_eq(y, V(0.0f)), V(1.0f), r);
+}
+
 // Whether variant F reads the eye position P (otherwise the caller may skip it).
 constexpr bool needs_eye_position(unsigned features) {
     return compiled(features, kFeaturePointLights) || compiled(features, kFeatureLocalViewer);
@@ -84,7 +136,7 @@ constexpr bool needs_eye_position(unsigned features) {
 // Writes front, and back when two-sided (u.two_sided and F has
 // kFeatureTwoSided); clamped to [0,1]. MaxLights bounds u.light_count at
 // compile time (a variant for one light has no loop).
-template <unsigned F, int MaxLights = kMaxLights, class V>
+template <unsigned F, int MaxLights = kMaxLights, class M = ExactMath, class V>
 inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3<V>& n, const Vec4<V>& color,
                            Vec4<V>& front, Vec4<V>& back) {
     const bool color_material = compiled(F, kFeatureColorMaterial) && u.color_material;
@@ -108,7 +160,7 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
     }
 
     Vec3<V> view{zero, zero, V(1.0f)};
-    if (local_viewer) view = normalize_or_zero(-P);
+    if (local_viewer) view = normalize_with<M>(-P);
 
     const int light_count = u.light_count < MaxLights ? u.light_count : MaxLights;
     for (int i = 0; i < light_count; ++i) {
@@ -124,8 +176,17 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
         if (positional) {
             const Vec3<V> d = Vec3<V>{V(L.point.x), V(L.point.y), V(L.point.z)} - P;
             const V dist2 = dot(d, d);
-            const V dist = sqrt(dist2);
-            l = d * select(cmp_ge(dist2, V(FLT_MIN)) & is_finite(dist2), rcp(dist), zero);
+            const auto resolvable = cmp_ge(dist2, V(FLT_MIN)) & is_finite(dist2);
+            V dist;
+            if constexpr (M::rsqrt_mode == FastRsqrt::Off) {
+                dist = sqrt(dist2);
+                l = d * select(resolvable, rcp(dist), zero);
+            } else {
+                // One approximate 1/sqrt for both; dist keeps sqrt's 0 and inf.
+                const V inv = select(resolvable, M::inv_sqrt(dist2), zero);
+                l = d * inv;
+                dist = select(resolvable, dist2 * inv, select(cmp_lt(dist2, V(FLT_MIN)), zero, dist2));
+            }
             if (L.attenuated) {
                 const V denom = fma(V(L.attenuation.z), dist2, fma(V(L.attenuation.y), dist, V(L.attenuation.x)));
                 att_spot = rcp(max(denom, V(FLT_MIN)));  // FLT_MIN: a light on the vertex with k_c = 0 stays finite
@@ -136,7 +197,7 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
         }
         if (spot) {
             const V cos_angle = -dot(l, Vec3<V>{V(L.spot_direction.x), V(L.spot_direction.y), V(L.spot_direction.z)});
-            const V s = select(cmp_ge(cos_angle, V(L.spot_cos_cutoff)), lighting_pow(max(cos_angle, zero), V(L.spot_exponent)), zero);
+            const V s = select(cmp_ge(cos_angle, V(L.spot_cos_cutoff)), M::power(max(cos_angle, zero), V(L.spot_exponent)), zero);
             att_spot = scaled ? att_spot * s : s;
             scaled = true;
         }
@@ -145,13 +206,13 @@ inline void light_vertices(const VertexUniforms& u, const Vec3<V>& P, const Vec3
         V spec_front = zero, spec_back = zero;  // f_i * max(n.h, 0)^shininess
         if (specular) {
             Vec3<V> h;
-            if (local_viewer || positional) h = normalize_or_zero(l + view);
+            if (local_viewer || positional) h = normalize_with<M>(l + view);
             else h = {V(L.half_vector.x), V(L.half_vector.y), V(L.half_vector.z)};
             const V n_dot_h = dot(n, h);
             constexpr float kMax = FLT_MAX;
-            spec_front = select(cmp_gt(n_dot_l, zero), min(V(kMax), lighting_pow(max(n_dot_h, zero), V(u.front.shininess))), zero);
+            spec_front = select(cmp_gt(n_dot_l, zero), min(V(kMax), M::power(max(n_dot_h, zero), V(u.front.shininess))), zero);
             if (two_sided)
-                spec_back = select(cmp_lt(n_dot_l, zero), min(V(kMax), lighting_pow(max(-n_dot_h, zero), V(u.back.shininess))), zero);
+                spec_back = select(cmp_lt(n_dot_l, zero), min(V(kMax), M::power(max(-n_dot_h, zero), V(u.back.shininess))), zero);
         }
 
         // One side: acc += att*spot * (ambient + diffuse * max(+-n.l, 0) + specular * f * pow).

@@ -1,7 +1,9 @@
 // The vertex-stage kernel, compiled once per instruction set (V::width = 16
 // on AVX-512, 8 on AVX2, 4 on SSE4.1, 1 scalar): AoS attributes in, SoA
 // ShadedVertices out, through the variant of vertex_variants.h that the
-// draw's state selects.
+// draw's state selects and the math policy (lighting.h LightingMath) that
+// DeviceOptions' fast_rsqrt and fast_pow select. The scalar copy also has the
+// precise reference: the generic variant on double lanes.
 //
 // ODR safety: this file is compiled four times with different -m flags, so
 // it calls no inline function that lives outside an ISA namespace (no STL,
@@ -16,70 +18,90 @@
 namespace tessera::detail::TESSERA_ISA_NS {
 namespace {
 
-using V = simd::isa_lanes::vfloat;
-constexpr int N = V::width;
+using VF = simd::isa_lanes::vfloat;
+
+// AoS floats in, SoA floats out, for float lanes (V::width records) and
+// for the double lanes of the reference (one record, rounded to float once).
+template <class V>
+constexpr bool kFloatLanes = sizeof(typename V::value_type) == sizeof(float);
+template <class V>
+void load4(const float* p, Vec4<V>& v) {
+    if constexpr (kFloatLanes<V>) load_aos4(p, v.x, v.y, v.z, v.w);
+    else v = {V(p[0]), V(p[1]), V(p[2]), V(p[3])};
+}
+template <class V>
+void load3(const float* p, Vec3<V>& v) {
+    if constexpr (kFloatLanes<V>) load_aos3(p, v.x, v.y, v.z);
+    else v = {V(p[0]), V(p[1]), V(p[2])};
+}
+template <class V>
+void put(float* p, V v) {
+    if constexpr (kFloatLanes<V>) storeu(p, v);
+    else *p = float(v.v);
+}
 
 // V::width consecutive vertices: positions p[4N], normals nrm[3N] (or null:
 // (0,0,1)), colors col[4N] (or null: the current color); outputs at index i.
-template <unsigned F, int MaxLights>
+template <unsigned F, int MaxLights, class M, class V>
 void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, const float* col, std::size_t i,
                  ShadedVertices& out) {
     Vec4<V> obj;
-    load_aos4(p, obj.x, obj.y, obj.z, obj.w);
+    load4(p, obj);
     const Vec4<V> clip = transform4(floats(u.mvp), obj);
-    storeu(out.clip[0] + i, clip.x);
-    storeu(out.clip[1] + i, clip.y);
-    storeu(out.clip[2] + i, clip.z);
-    storeu(out.clip[3] + i, clip.w);
+    put(out.clip[0] + i, clip.x);
+    put(out.clip[1] + i, clip.y);
+    put(out.clip[2] + i, clip.z);
+    put(out.clip[3] + i, clip.w);
 
     const bool lit = compiled(F, kFeatureLighting) && u.lighting;
     const int planes = compiled(F, kFeatureClipPlanes) ? u.clip_plane_count : 0;
     Vec4<V> eye{};
     if ((lit && needs_eye_position(F)) || planes > 0) eye = transform4(floats(u.modelview), obj);
-    for (int j = 0; j < planes; ++j) storeu(out.clip_dist[j] + i, plane_distance(u.eye_clip_planes[j], eye));
+    for (int j = 0; j < planes; ++j) put(out.clip_dist[j] + i, plane_distance(u.eye_clip_planes[j], eye));
 
     Vec4<V> color;
-    if (col) load_aos4(col, color.x, color.y, color.z, color.w);
+    if (col) load4(col, color);
     else color = splat<V>(u.current_color);
 
     Vec4<V> front, back;
     if (lit) {
         Vec3<V> n_object;
-        if (nrm) load_aos3(nrm, n_object.x, n_object.y, n_object.z);
+        if (nrm) load3(nrm, n_object);
         else n_object = {V(0.0f), V(0.0f), V(1.0f)};
-        const Vec3<V> n = eye_normal<F>(u, n_object);
+        const Vec3<V> n = eye_normal<F, M>(u, n_object);
         Vec3<V> P{};
         if constexpr (needs_eye_position(F)) {
             const V inv_w = rcp(eye.w);  // lighting uses P / w (pipeline.md section 1)
             P = {eye.x * inv_w, eye.y * inv_w, eye.z * inv_w};
         }
-        light_vertices<F, MaxLights>(u, P, n, color, front, back);
+        light_vertices<F, MaxLights, M>(u, P, n, color, front, back);
         if (compiled(F, kFeatureTwoSided) && u.two_sided && out.back[0]) {
-            storeu(out.back[0] + i, back.x);
-            storeu(out.back[1] + i, back.y);
-            storeu(out.back[2] + i, back.z);
-            storeu(out.back[3] + i, back.w);
+            put(out.back[0] + i, back.x);
+            put(out.back[1] + i, back.y);
+            put(out.back[2] + i, back.z);
+            put(out.back[3] + i, back.w);
         }
     } else {
         front = unlit_color(color);
     }
-    storeu(out.front[0] + i, front.x);
-    storeu(out.front[1] + i, front.y);
-    storeu(out.front[2] + i, front.z);
-    storeu(out.front[3] + i, front.w);
+    put(out.front[0] + i, front.x);
+    put(out.front[1] + i, front.y);
+    put(out.front[2] + i, front.z);
+    put(out.front[3] + i, front.w);
 }
 
-template <unsigned F, int MaxLights>
+template <unsigned F, int MaxLights, class M, class V = VF>
 void shade_range(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
                  ShadedVertices& out) {
     const float* positions = reinterpret_cast<const float*>(in.positions);
     const float* normals = reinterpret_cast<const float*>(in.normals);
     const float* colors = reinterpret_cast<const float*>(in.colors);
+    constexpr int N = V::width;
     const std::size_t end = first + count;
     std::size_t i = first;
     for (; i + N <= end; i += N)
-        shade_batch<F, MaxLights>(u, positions + 4 * i, normals ? normals + 3 * i : nullptr, colors ? colors + 4 * i : nullptr,
-                       i, out);
+        shade_batch<F, MaxLights, M, V>(u, positions + 4 * i, normals ? normals + 3 * i : nullptr,
+                                        colors ? colors + 4 * i : nullptr, i, out);
     if (i == end) return;
 
     // Tail: the inputs are the caller's arrays, not padded, so copy the last
@@ -93,17 +115,29 @@ void shade_range(const VertexUniforms& u, const VertexInput& in, std::size_t fir
         for (int c = 0; c < 3; ++c) tail_n[3 * k + c] = real && normals ? normals[3 * (i + k) + c] : (c == 2 ? 1.0f : 0.0f);
         for (int c = 0; c < 4; ++c) tail_c[4 * k + c] = real && colors ? colors[4 * (i + k) + c] : 1.0f;
     }
-    shade_batch<F, MaxLights>(u, tail_p, normals ? tail_n : nullptr, colors ? tail_c : nullptr, i, out);
+    shade_batch<F, MaxLights, M, V>(u, tail_p, normals ? tail_n : nullptr, colors ? tail_c : nullptr, i, out);
 }
 
-// kVertexVariants[I] compiled for this instruction set.
-template <int I>
+// kVertexVariants[I] compiled for this instruction set with math policy
+// LightingMath<R, P>, reduced to what the variant uses (an unlit variant has
+// no 1/sqrt, one without specular or spot no pow), so equal kernels are
+// compiled once.
+template <int I, FastRsqrt R, bool P>
 void shade_variant(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
                    ShadedVertices& out) {
-    shade_range<kVertexVariants[I].features, kVertexVariants[I].max_lights>(u, in, first, count, out);
+    constexpr unsigned F = kVertexVariants[I].features;
+    constexpr FastRsqrt r = compiled(F, kFeatureLighting) ? R : FastRsqrt::Off;
+    constexpr bool p = compiled(F, kFeatureSpecular) || compiled(F, kFeatureSpot) ? P : false;
+    shade_range<F, kVertexVariants[I].max_lights, LightingMath<r, p>>(u, in, first, count, out);
 }
-constexpr ShadeVerticesFn kShadeVariants[] = {&shade_variant<0>, &shade_variant<1>, &shade_variant<2>,
-                                              &shade_variant<3>, &shade_variant<4>, &shade_variant<5>};
+// Indexed by vertex_math_index.
+template <int I>
+constexpr ShadeVerticesFn kMathVariants[kVertexMathCount] = {
+    &shade_variant<I, FastRsqrt::Off, false>,        &shade_variant<I, FastRsqrt::Off, true>,
+    &shade_variant<I, FastRsqrt::NewtonStep, false>, &shade_variant<I, FastRsqrt::NewtonStep, true>,
+    &shade_variant<I, FastRsqrt::Raw, false>,        &shade_variant<I, FastRsqrt::Raw, true>};
+constexpr const ShadeVerticesFn* kShadeVariants[] = {kMathVariants<0>, kMathVariants<1>, kMathVariants<2>,
+                                                     kMathVariants<3>, kMathVariants<4>, kMathVariants<5>};
 static_assert(sizeof(kShadeVariants) / sizeof(kShadeVariants[0]) == kVertexVariantCount,
               "one entry per kVertexVariants entry");
 
@@ -112,7 +146,15 @@ static_assert(sizeof(kShadeVariants) / sizeof(kShadeVariants[0]) == kVertexVaria
 void shade_vertices(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
                     ShadedVertices& out) {
     if (count == 0) return;
-    kShadeVariants[vertex_variant_index(u)](u, in, first, count, out);
+    kShadeVariants[vertex_variant_index(u)][vertex_math_index(u)](u, in, first, count, out);
 }
+
+#if TESSERA_ISA_LEVEL == 1
+void shade_vertices_double(const VertexUniforms& u, const VertexInput& in, std::size_t first, std::size_t count,
+                           ShadedVertices& out) {
+    if (count == 0) return;
+    shade_range<kFeaturesGeneric, kMaxLights, ExactMath, simd::vdouble1>(u, in, first, count, out);
+}
+#endif
 
 }  // namespace tessera::detail::TESSERA_ISA_NS

@@ -17,6 +17,20 @@ VertexKernels vertex_kernels_for(SimdLevel level) {
     return {&isa_scalar::shade_vertices};
 }
 
+int vertex_math_index(const VertexUniforms& u) { return 2 * int(u.fast_rsqrt) + (u.fast_pow ? 1 : 0); }
+
+VertexKernels vertex_kernels_reference() { return {&isa_scalar::shade_vertices_double}; }
+
+const char* vertex_math_name(const VertexUniforms& u) {
+    static constexpr const char* kNames[kVertexMathCount] = {"",
+                                                             "/pow_fast",
+                                                             "/rsqrt_newton",
+                                                             "/rsqrt_newton/pow_fast",
+                                                             "/rsqrt_fast",
+                                                             "/rsqrt_fast/pow_fast"};
+    return kNames[vertex_math_index(u)];
+}
+
 int vertex_variant_index(const VertexUniforms& u) {
     if (u.force_generic) return kGenericVertexVariant;
     for (int i = 0; i < kVertexVariantCount; ++i) {

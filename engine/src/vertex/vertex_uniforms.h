@@ -2,6 +2,7 @@
 // make_vertex_uniforms) so the per-vertex kernels do no redundant work.
 #pragma once
 
+#include <tessera/device.h>
 #include <tessera/mesh.h>
 #include <tessera/state.h>
 
@@ -57,6 +58,10 @@ struct VertexUniforms {
     // Shade with the generic variant whatever the features (DeviceOptions::
     // generic_kernels, set by the frontend): for A/B tests and benchmarks.
     bool force_generic = false;
+    // Approximate 1/sqrt and pow (DeviceOptions, set by the frontend): the
+    // math policy of lighting.h the kernel is compiled with.
+    FastRsqrt fast_rsqrt = FastRsqrt::Off;
+    bool fast_pow = false;
     glm::mat4 modelview;     // V * M
     glm::mat4 mvp;           // P * V * M
     glm::mat3 normal_matrix; // inverse transpose of the upper 3x3 of V * M (its

@@ -127,6 +127,8 @@ inline vfloat8 abs(vfloat8 a) { return vfloat8(_mm256_andnot_ps(_mm256_set1_ps(-
 inline vfloat8 sqrt(vfloat8 a) { return vfloat8(_mm256_sqrt_ps(a.v)); }
 // Exact (correctly rounded sqrt, then a division), not rsqrtps's 12 bits.
 inline vfloat8 rsqrt(vfloat8 a) { return vfloat8(_mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(a.v))); }
+// rsqrtps: about 12 bits, the same table as the SSE4 and scalar lanes.
+inline vfloat8 rsqrt_approx(vfloat8 a) { return vfloat8(_mm256_rsqrt_ps(a.v)); }
 inline vfloat8 rcp(vfloat8 a) { return vfloat8(_mm256_div_ps(_mm256_set1_ps(1.0f), a.v)); }
 inline vfloat8 floor(vfloat8 a) { return vfloat8(_mm256_floor_ps(a.v)); }
 

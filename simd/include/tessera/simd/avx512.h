@@ -128,6 +128,9 @@ inline vfloat16 abs(vfloat16 a) { return vfloat16(_mm512_andnot_ps(_mm512_set1_p
 inline vfloat16 sqrt(vfloat16 a) { return vfloat16(_mm512_maskz_sqrt_ps(kAllLanes16, a.v)); }
 // Exact (correctly rounded sqrt, then a division), not rsqrt14ps's 14 bits.
 inline vfloat16 rsqrt(vfloat16 a) { return vfloat16(_mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_maskz_sqrt_ps(kAllLanes16, a.v))); }
+// rsqrt14ps: relative error < 2^-14 (Intel-specified bits), finer than the
+// 12-bit rsqrtps of the narrower lanes.
+inline vfloat16 rsqrt_approx(vfloat16 a) { return vfloat16(_mm512_maskz_rsqrt14_ps(kAllLanes16, a.v)); }
 inline vfloat16 rcp(vfloat16 a) { return vfloat16(_mm512_div_ps(_mm512_set1_ps(1.0f), a.v)); }
 inline vfloat16 floor(vfloat16 a) {
     return vfloat16(_mm512_maskz_roundscale_ps(kAllLanes16, a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));

@@ -101,6 +101,47 @@ inline V pow(V x, V y) {
     return select(cmp_eq(y, V(0.0f)), V(1.0f), r);
 }
 
+// Short approximations, for lighting's DeviceOptions::fast_pow: about 4 and
+// 3 multiply-adds where log2 and exp2 above take 9 and 7, and no special
+// values. Polynomials interpolating at Chebyshev nodes (near minimax):
+//   log2_fast(x) = e + f q(f), m = 1 + f in [sqrt(1/2), sqrt(2)), q of degree
+//     3 fitting log2(1 + f) / f: relative error below 4e-4 (so the error of
+//     y log2 x is relative too, and vanishes at x = 1);
+//   exp2_fast(x) = 2^n p(g), |g| <= 1/2, p of degree 3: relative error 1e-4.
+// Hence |pow_fast - pow| / pow <= 1e-4 + 2.8e-4 |y log2 x|, an absolute error
+// below 2.5e-4 for results <= 1 (x <= 1), whatever y. (Measured bounds:
+// tests/simd/simd_math_test.cpp.) Domain: log2_fast wants a positive normal
+// x (0 and subnormals give about -127, inf and NaN finite garbage);
+// exp2_fast clamps x to [-126, 128] (128 gives +inf).
+template <FloatLane V>
+inline V log2_fast(V x) {
+    using I = typename V::int_type;
+    const I b = as_int(x);
+    I e = shr_logical(b, 23) - I(127);
+    V m = as_float((b & I(0x007fffff)) | I(0x3f800000));  // [1, 2)
+    const auto high = cmp_gt(m, V(1.41421356f));
+    m = select(high, m * V(0.5f), m);
+    e = e + select(high, I(1), I(0));
+    const V f = m - V(1.0f);
+    V q = V(-0.322623590786975f);
+    q = fma(q, f, V(0.5101832372272224f));
+    q = fma(q, f, V(-0.7246998473568264f));
+    q = fma(q, f, V(1.4423070538781522f));
+    return fma(f, q, to_float(e));
+}
+template <FloatLane V>
+inline V exp2_fast(V x) {
+    using I = typename V::int_type;
+    x = clamp(x, V(-126.0f), V(128.0f));
+    const I n = round_to_int(x);
+    const V g = x - to_float(n);
+    V p = V(0.055838282946220126f);
+    p = fma(p, g, V(0.24263947854625845f));
+    p = fma(p, g, V(0.6931367338836214f));
+    p = fma(p, g, V(0.9999245569508709f));
+    return p * as_float((n + I(127)) << 23);
+}
+
 // Double lanes (reference pipelines): the C library, same conventions.
 inline vdouble1 exp2(vdouble1 x) { return vdouble1(__builtin_exp2(x.v)); }
 inline vdouble1 log2(vdouble1 x) { return vdouble1(__builtin_log2(x.v)); }

@@ -21,6 +21,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace tessera::simd {
 inline namespace TESSERA_SIMD_ISA_NS {
@@ -149,6 +152,15 @@ struct vreal1 {
         else return vreal1(__builtin_sqrt(a.v));
     }
     friend vreal1 rsqrt(vreal1 a) { return vreal1(T(1) / sqrt(a).v); }  // exact: sqrt then divide
+    // float: rsqrtss, the approximation (about 12 bits) of the 4- and 8-wide
+    // lanes' rsqrtps, so the scalar level computes the same bits; double (and
+    // a target without SSE): exact.
+    friend vreal1 rsqrt_approx(vreal1 a) {
+#if defined(__SSE__)
+        if constexpr (std::is_same_v<T, float>) return vreal1(_mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(a.v))));
+#endif
+        return rsqrt(a);
+    }
     friend vreal1 rcp(vreal1 a) { return vreal1(T(1) / a.v); }
     friend vreal1 floor(vreal1 a) {
         if constexpr (std::is_same_v<T, float>) return vreal1(__builtin_floorf(a.v));

@@ -8,7 +8,7 @@
 //             vmask16 is a mask register, __mmask16)
 //
 // Every lane type has the same operations: arithmetic operators, fma, min,
-// max, abs, sqrt, rsqrt, rcp, floor, conversions (round_to_int ties to
+// max, abs, sqrt, rsqrt (exact), rsqrt_approx (the rsqrt instruction), rcp, floor, conversions (round_to_int ties to
 // even, trunc_to_int, to_float, as_int/as_float bit casts), named
 // comparisons returning masks (cmp_lt, cmp_le, cmp_gt, cmp_ge, cmp_eq,
 // cmp_neq), select(mask, a, b), is_finite, is_nan, mask & | ^ ~, any/all/none,

@@ -135,6 +135,9 @@ inline vfloat4 abs(vfloat4 a) { return vfloat4(_mm_andnot_ps(_mm_set1_ps(-0.0f),
 inline vfloat4 sqrt(vfloat4 a) { return vfloat4(_mm_sqrt_ps(a.v)); }
 // Exact (correctly rounded sqrt, then a division), not rsqrtps's 12 bits.
 inline vfloat4 rsqrt(vfloat4 a) { return vfloat4(_mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(a.v))); }
+// rsqrtps: about 12 bits (relative error < 1.5 * 2^-12), CPU-defined bits;
+// for DeviceOptions::fast_rsqrt. Same table as the scalar lanes' rsqrtss.
+inline vfloat4 rsqrt_approx(vfloat4 a) { return vfloat4(_mm_rsqrt_ps(a.v)); }
 inline vfloat4 rcp(vfloat4 a) { return vfloat4(_mm_div_ps(_mm_set1_ps(1.0f), a.v)); }
 inline vfloat4 floor(vfloat4 a) { return vfloat4(_mm_floor_ps(a.v)); }
 
