@@ -78,6 +78,8 @@ struct Case {
     ShadeModel shade;
     bool two_sided;
     int planes;
+    int subpixel_bits = 8;  // DeviceOptions' knobs
+    bool affine = false;
 };
 
 void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
@@ -113,6 +115,8 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
     draw.shade_model = c.shade;
     draw.two_sided = c.two_sided;
     draw.clip_plane_count = c.planes;
+    draw.subpixel_bits = c.subpixel_bits;
+    draw.affine = c.affine;
 
     detail::ShadedVertices slow = soup.view();
     detail::ShadedVertices fast = slow;
@@ -124,7 +128,8 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
     fast.window_x = wx.data();
     fast.window_y = wy.data();
     fast.window_z = wz.data();
-    detail::window_vertices_for(level)(detail::make_window_params(c.planes, kW, kH), 0, fast.count, fast);
+    detail::window_vertices_for(level)(detail::make_window_params(c.planes, kW, kH, c.subpixel_bits), 0, fast.count,
+                                       fast);
 
     const detail::PrimitiveContext ctx_slow = detail::make_primitive_context(draw, slow, kW, kH);
     const detail::PrimitiveContext ctx_fast = detail::make_primitive_context(draw, fast, kW, kH);
@@ -157,6 +162,9 @@ TEST(SetupPaths, PrecomputedWindowVerticesGiveTheClipPathsRecords) {
         {CullFace::Back, FrontFace::CCW, ShadeModel::Smooth, true, 0},
         {CullFace::Front, FrontFace::CW, ShadeModel::Flat, true, 2},
         {CullFace::None, FrontFace::CW, ShadeModel::Flat, false, 6},
+        {CullFace::Back, FrontFace::CCW, ShadeModel::Smooth, true, 1, 4, false},  // 4-bit subpixels
+        {CullFace::None, FrontFace::CCW, ShadeModel::Smooth, false, 0, 8, true},  // affine
+        {CullFace::None, FrontFace::CCW, ShadeModel::Smooth, false, 0, 4, true},
     };
     for (SimdLevel level : test::supported_levels())
         for (std::size_t k = 0; k < std::size(cases); ++k) {
