@@ -37,7 +37,8 @@ std::vector<std::string> scenes_in_order(const std::vector<Measurement>& rows) {
 }
 
 const std::array<std::uint8_t, 3> kPalette[] = {
-    {213, 94, 0}, {0, 114, 178}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}, {86, 180, 233}, {120, 120, 120}};
+    {213, 94, 0},  {0, 114, 178},   {0, 158, 115}, {204, 121, 167}, {230, 159, 0},
+    {86, 180, 233}, {120, 120, 120}, {117, 60, 160}, {150, 30, 30},  {140, 140, 0}};
 
 // Per scene and family: the most accurate and the fastest setting, and the
 // speed ratio it buys per 1/255 of RMSE given up.
