@@ -80,6 +80,7 @@ std::size_t FrameBins::add_chunks(std::size_t n) {
         BinChunk& ch = *im.chunk_pool[c];
         ch.draw = nullptr;
         ch.record_count = 0;
+        ch.blocks.clear();
         ch.entries.clear();
     }
     return first;
@@ -91,6 +92,7 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     BinChunk& ch = *im.chunk_pool[chunk];
     ch.draw = &draw;
     ch.record_count = 0;
+    ch.blocks.clear();
     ch.unsorted.clear();
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
@@ -100,8 +102,22 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
             ch.records.resize(std::max(ch.records.size() * 2, ch.record_count + kMaxTrianglesPerPrimitive));
         TriangleRecord* out = ch.records.data() + ch.record_count;
         const int n = setup_primitive(ctx, t, out, stats);
-        for (int i = 0; i < n; ++i) bin_record(im, out[i], static_cast<std::uint32_t>(ch.record_count + i), ch.unsorted);
-        ch.record_count += std::size_t(n);
+        int kept = 0;  // pieces that stay TriangleRecords, moved down over the block ones
+        for (int i = 0; i < n; ++i) {
+            if (out[i].flags & kTriangleBlockMask) {
+                // One 8x8 block, so one tile (blocks never straddle tiles).
+                const BlockRecord b = make_block_record(out[i]);
+                const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));
+                ch.unsorted.push_back((std::uint64_t(tile) << 32) |
+                                      (kBlockRecordIndex | static_cast<std::uint32_t>(ch.blocks.size())));
+                ch.blocks.push_back(b);
+                continue;
+            }
+            if (kept != i) out[kept] = out[i];
+            bin_record(im, out[kept], static_cast<std::uint32_t>(ch.record_count + std::size_t(kept)), ch.unsorted);
+            ++kept;
+        }
+        ch.record_count += std::size_t(kept);
     }
     group_by_tile(ch, std::size_t(im.tiles_x) * std::size_t(im.tiles_y));
 }

@@ -7,15 +7,21 @@
 // triangles in the order they were submitted whatever the thread count.
 //
 // Memory of a frame of N set-up triangles (records; a clipped triangle may
-// give several) touching E (tile, triangle) pairs in total, over R
-// (chunk, tile) pairs and T tiles, all kept and reused by later frames:
-//   N * sizeof(TriangleRecord)  (288 bytes: 3 edges of 16, pixel box 16,
-//                                plane origin 16, flags 8, block mask 8,
+// give several), B of them inside one 8x8 block, touching E (tile, triangle)
+// pairs in total, over R (chunk, tile) pairs and T tiles, all kept and
+// reused by later frames:
+//   (N - B) * sizeof(TriangleRecord)  (288 bytes: 3 edges of 16, pixel box
+//                                16, plane origin 16, flags 8, block mask 8,
 //                                6 planes of 32)
+// + B * sizeof(BlockRecord)    (96 bytes: coverage mask 8, block 4, 4 unused,
+//                                depth bounds 8, 6 float planes of 12)
 // + E * 8 bytes                (one uint64 bin entry: tile << 32 | record)
 // + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
-// A typical small triangle touches one tile: about 300 bytes per triangle;
-// one that covers no pixel center gets no record.
+// A one-block triangle (most of a dense mesh's) takes 104 bytes, a bigger
+// one 296 bytes per tile it touches and more; one that covers no pixel
+// center gets no record. Both record kinds give the same pixels: a
+// BlockRecord holds exactly the values the kernels would compute from the
+// TriangleRecord (make_block_record).
 // setup_chunk allocates nothing once the chunks' vectors have grown to the
 // frame's size (they are cleared, never shrunk).
 #pragma once

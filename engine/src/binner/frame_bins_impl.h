@@ -26,6 +26,9 @@ struct BinChunk {
     // size is a high-water mark, so setup writes records in place).
     std::vector<TriangleRecord> records;
     std::size_t record_count = 0;
+    // One-block triangles in their compact form (entries name them with
+    // kBlockRecordIndex, raster_kernels.h).
+    std::vector<BlockRecord> blocks;
     // (tile << 32) | record index; grouped by tile after setup by a stable
     // counting sort, so the records of one tile stay in submission order.
     std::vector<std::uint64_t> entries;

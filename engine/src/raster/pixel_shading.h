@@ -46,15 +46,11 @@ struct State {
     }
 };
 
-// Plane values at a block's first pixel (triangle_record.h).
-struct BlockValues {
-    float z, q, color[4];
-};
-
-// (v + fdy * r) + fdx * c: the in-block step, the same at every level.
-inline Lanes::F plane_at(float v, const AttributePlane& p, Lanes::F fr, Lanes::F fc) {
+// (v + fdy * r) + fdx * c of plane k of a block (BlockPlanes): the in-block
+// step, the same at every level.
+inline Lanes::F plane_at(const BlockPlanes& b, int k, Lanes::F fr, Lanes::F fc) {
     using L = Lanes;
-    return L::add(L::add(L::fsplat(v), L::mul(L::fsplat(p.fdy), fr)), L::mul(L::fsplat(p.fdx), fc));
+    return L::add(L::add(L::fsplat(b.v[k]), L::mul(L::fsplat(b.dy[k]), fr)), L::mul(L::fsplat(b.dx[k]), fc));
 }
 
 // x * y / 255 for 8-bit x, y, rounded: llvmpipe's lp_build_mul_norm for
@@ -65,10 +61,12 @@ inline Lanes::I mul8(Lanes::I x, Lanes::I y) {
     return L::shr<8>(L::iadd(L::iadd(t, L::shr<8>(t)), L::isplat(128)));
 }
 
-// Shades the pixels `bits` (bit c = column c) of row r of a block.
+// Shades the pixels `bits` (bit c = column c) of row r of a block. Always
+// inlined into the block loop, so what is the same for every row (the
+// block's planes, a flat color's bytes) is computed once per block.
 template <KernelVariant V>
-std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const BlockValues& bv, std::uint32_t* color,
-                        float* depth, int r, unsigned bits) {
+[[gnu::always_inline]] inline std::uint64_t shade_row(const BlockPlanes& bp, const PixelState& ps, std::uint32_t* color, float* depth, int r,
+                        unsigned bits) {
     using L = Lanes;
     using S = State<V>;
     std::uint64_t written = 0;
@@ -81,7 +79,7 @@ std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const Blo
         L::I live = L::from_bits(lane_bits);
         if (S::depth_test(ps)) {
             // pipeline.md 6: z_w linear in window space; clamped to the depth range.
-            L::F z = plane_at(bv.z, t.z, fr, fc);
+            L::F z = plane_at(bp, BlockPlanes::kZ, fr, fc);
             z = L::clamp01(z);
             const L::F d = L::fload(depth + o);
             live = L::iand(live, L::compare(S::depth_func(ps), z, d));
@@ -91,14 +89,15 @@ std::uint64_t shade_row(const TriangleRecord& t, const PixelState& ps, const Blo
         L::F c[4];
         if (S::smooth(ps) && S::perspective(ps)) {
             // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
-            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bv.q, t.q, fr, fc));
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::mul(plane_at(bv.color[k], t.color[k], fr, fc), inv_q));
+            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bp, BlockPlanes::kQ, fr, fc));
+            for (int k = 0; k < 4; ++k)
+                c[k] = L::clamp01(L::mul(plane_at(bp, BlockPlanes::kColor + k, fr, fc), inv_q));
         } else if (S::smooth(ps)) {
             // Affine: setup made q = 1, so c itself is linear in window space
             // (the same bytes as dividing by 1, without the division).
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(plane_at(bv.color[k], t.color[k], fr, fc));
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(plane_at(bp, BlockPlanes::kColor + k, fr, fc));
         } else {
-            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bv.color[k]));
+            for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bp.v[BlockPlanes::kColor + k]));
         }
         const L::I dst = L::iload(color + o);
         const L::I byte_mask = L::isplat(255);

@@ -66,9 +66,9 @@ struct TileTarget {
     int block_zmax_stride = 0;
 };
 
-// Draws records[entries[i] & 0xffffffff] for i in [0, count), in order.
+// Draws the records named by entries[0, count), in order.
 // Returns the number of fragments written (pixels_shaded).
-using DrawTrianglesFn = std::uint64_t (*)(const TriangleRecord* records, const std::uint64_t* entries,
+using DrawTrianglesFn = std::uint64_t (*)(const ChunkRecords& records, const std::uint64_t* entries,
                                           std::size_t count, const PixelState& ps, const TileTarget& target);
 
 #define TESSERA_DECLARE_RASTER_KERNELS(ns) \

@@ -9,6 +9,7 @@
 // else in scalar 64-bit. Covered pixels are shaded a row at a time.
 #include "raster/pixel_shading.h"
 #include "raster/raster_kernels.h"
+#include "setup/block_planes.h"
 #include "setup/raster_limits.h"
 #include "setup/triangle_setup.h"
 
@@ -86,8 +87,8 @@ std::uint64_t coverage_32(const TriangleRecord& t, unsigned edges, const std::in
 }
 
 template <KernelVariant V>
-std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt, int bx, int by,
-                          std::uint64_t mask, const BlockValues& bv) {
+std::uint64_t shade_block(const BlockPlanes& bp, const PixelState& ps, const TileTarget& tt, int bx, int by,
+                          std::uint64_t mask) {
     using S = State<V>;
     const bool depth_test = S::depth_test(ps);
     std::uint64_t written = 0;
@@ -99,7 +100,7 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
         float* depth = depth_test ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<V>(t, ps, bv, color, depth, r, bits);
+            written += shade_row<V>(bp, ps, color, depth, r, bits);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -111,7 +112,7 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
             color_copy[i] = color[i];
             if (depth_test) depth_copy[i] = depth[i];
         }
-        written += shade_row<V>(t, ps, bv, color_copy, depth_copy, r, bits);
+        written += shade_row<V>(bp, ps, color_copy, depth_copy, r, bits);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
             if (depth_test) depth[i] = depth_copy[i];
@@ -120,18 +121,25 @@ std::uint64_t shade_block(const TriangleRecord& t, const PixelState& ps, const T
     return written;
 }
 
-// Bounds of the triangle's clamped depth over the pixels of an 8x8 block, as
-// the kernel computes it in float: the double plane bounds widened by a
-// relative margin far above the float rounding of plane_at (a few 2^-24).
-struct DepthBounds {
-    float lo, hi;
-};
-inline DepthBounds block_depth_bounds(const AttributePlane& z, double at, double step) {
-    const double sx = z.ddx * (kB - 1), sy = z.ddy * (kB - 1);
-    const double margin = 1e-6 * (std::abs(at) + std::abs(sx) + std::abs(sy)) + 1e-30;
-    const double lo = at + std::min(sx, 0.0) + std::min(sy, 0.0) - margin - step;
-    const double hi = at + std::max(sx, 0.0) + std::max(sy, 0.0) + margin + step;
-    return DepthBounds{float(std::clamp(lo, 0.0, 1.0)), float(std::clamp(hi, 0.0, 1.0))};
+// True if the block's colors are the same at every pixel and q is 1: then
+// (c q) / q is c exactly ((c + 0 r) + 0 c = c, 1 / 1 = 1, c * 1 = c), so the
+// flat kernel gives the same bytes without the per-pixel division (an
+// orthographic or unlit draw with one color: the fill-bound case).
+inline bool constant_color(const BlockPlanes& b) {
+    bool constant = b.v[BlockPlanes::kQ] == 1.0f;
+    for (int k = BlockPlanes::kQ; k < BlockPlanes::kCount; ++k) constant = constant && b.dx[k] == 0.0f && b.dy[k] == 0.0f;
+    return constant;
+}
+
+// shade_block, through the flat variant of V where that gives the same bytes.
+template <KernelVariant V>
+std::uint64_t shade_block_any(const BlockPlanes& bp, const PixelState& ps, const TileTarget& tt, int bx, int by,
+                              std::uint64_t mask) {
+    if constexpr (!V.generic && V.smooth) {
+        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth};
+        if (constant_color(bp)) return shade_block<kFlat>(bp, ps, tt, bx, by, mask);
+    }
+    return shade_block<V>(bp, ps, tt, bx, by, mask);
 }
 
 // Hierarchical depth (TileTarget::block_zmax): true if no pixel of the block
@@ -154,47 +162,25 @@ inline void update_zmax(CompareFunc f, bool write, bool all_written, float hi, f
     zmax = INFINITY;
 }
 
-// Values of the triangle's planes at pixel (bx, by) (triangle_record.h).
+// A triangle whose coverage and planes setup already decided (BlockRecord):
+// one block, no edge test. Its block lies in the tile that it is binned to.
 template <KernelVariant V>
-BlockValues block_values(const TriangleRecord& t, const PixelState& ps, int bx, int by, double& z_at) {
+std::uint64_t draw_block_record(const BlockRecord& b, const PixelState& ps, const TileTarget& tt) {
     using S = State<V>;
-    const double dx = double(bx) - t.origin_x, dy = double(by) - t.origin_y;
-    const auto at = [dx, dy](const AttributePlane& p) { return p.v0 + p.ddx * dx + p.ddy * dy; };
-    const bool smooth = S::smooth(ps);
-    BlockValues bv;
-    z_at = S::depth_test(ps) ? at(t.z) : 0.0;
-    bv.z = float(z_at);
-    bv.q = smooth && S::perspective(ps) ? float(at(t.q)) : 1.0f;
-    for (int k = 0; k < 4; ++k) bv.color[k] = smooth ? float(at(t.color[k])) : float(t.color[k].v0);
-    return bv;
-}
-
-// A triangle whose coverage setup already decided (kTriangleBlockMask): one
-// block, no edge test. Its block lies in the tile that it is binned to.
-template <KernelVariant V>
-std::uint64_t draw_block_triangle(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt) {
-    using S = State<V>;
-    const int bx = t.x0 & ~(kB - 1), by = t.y0 & ~(kB - 1);
+    const int bx = b.bx, by = b.by;
     if (bx < tt.x0 || bx >= tt.x1 || by < tt.y0 || by >= tt.y1) return 0;
-    double z_at;
-    const BlockValues bv = block_values<V>(t, ps, bx, by, z_at);
     float* zmax = S::depth_test(ps) && tt.block_zmax
                       ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
                       : nullptr;
-    DepthBounds zb{0.0f, 1.0f};
-    if (zmax) {
-        zb = block_depth_bounds(t.z, z_at, std::abs(double(bv.z) - z_at));
-        if (block_occluded(S::depth_func(ps), zb.lo, *zmax)) return 0;
-    }
-    const std::uint64_t n = shade_block<V>(t, ps, tt, bx, by, t.block_mask, bv);
-    if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, zb.hi, *zmax);
+    if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
+    const std::uint64_t n = shade_block_any<V>(b.planes, ps, tt, bx, by, b.mask);
+    if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, b.z_hi, *zmax);
     return n;
 }
 
 template <KernelVariant V>
 std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt) {
     using S = State<V>;
-    if (t.flags & kTriangleBlockMask) return draw_block_triangle<V>(t, ps, tt);
     const int x0 = t.x0 > tt.x0 ? t.x0 : tt.x0, x1 = t.x1 < tt.x1 ? t.x1 : tt.x1;
     const int y0 = t.y0 > tt.y0 ? t.y0 : tt.y0, y1 = t.y1 < tt.y1 ? t.y1 : tt.y1;
     if (x0 >= x1 || y0 >= y1) return 0;
@@ -242,21 +228,21 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
                 std::uint64_t mask = full_rect ? kAllPixels : rect_mask(c0, c1, r0, r1);
                 if (straddling) mask &= small ? coverage_32(t, straddling, e0) : coverage_64(t, straddling, e0);
                 if (mask) {
-                    double z_at;
-                    const BlockValues bv = block_values<V>(t, ps, bx, by, z_at);
+                    const BlockPlanes bp = block_planes(t, bx, by);
                     float* zmax = zmax_grid ? zmax_grid + ((by - tt.y0) >> 3) * tt.block_zmax_stride +
                                                   ((bx - tt.x0) >> 3)
                                             : nullptr;
                     DepthBounds zb{0.0f, 1.0f};
                     if (zmax) {
-                        // The float rounding of bv.z itself is part of the margin.
-                        zb = block_depth_bounds(t.z, z_at, std::abs(double(bv.z) - z_at));
+                        // The float rounding of the block's z itself is part of the margin.
+                        const double z_at = plane_value(t.z, double(bx) - t.origin_x, double(by) - t.origin_y);
+                        zb = block_depth_bounds(t.z, z_at, std::abs(double(bp.v[BlockPlanes::kZ]) - z_at));
                         if (block_occluded(depth_func, zb.lo, *zmax)) {
                             for (int i = 0; i < 3; ++i) e0[i] += step_x[i] * kB;
                             continue;
                         }
                     }
-                    const std::uint64_t n = shade_block<V>(t, ps, tt, bx, by, mask, bv);
+                    const std::uint64_t n = shade_block_any<V>(bp, ps, tt, bx, by, mask);
                     written += n;
                     if (zmax) update_zmax(depth_func, S::depth_write(ps), n == 64, zb.hi, *zmax);
                 }
@@ -269,10 +255,16 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
 }
 
 template <KernelVariant V>
-std::uint64_t draw_triangles(const TriangleRecord* records, const std::uint64_t* entries, std::size_t count,
+std::uint64_t draw_triangles(const ChunkRecords& records, const std::uint64_t* entries, std::size_t count,
                              const PixelState& ps, const TileTarget& tt) {
     std::uint64_t written = 0;
-    for (std::size_t i = 0; i < count; ++i) written += draw_triangle<V>(records[entries[i] & 0xffffffffu], ps, tt);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t index = std::uint32_t(entries[i]);
+        if (index & kBlockRecordIndex)
+            written += draw_block_record<V>(records.blocks[index & ~kBlockRecordIndex], ps, tt);
+        else
+            written += draw_triangle<V>(records.triangles[index], ps, tt);
+    }
     return written;
 }
 

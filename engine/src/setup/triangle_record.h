@@ -47,4 +47,34 @@ struct TriangleRecord {
 };
 static_assert(sizeof(TriangleRecord) == 288, "frame_bins.h documents the memory per triangle");
 
+// The float form of a record's planes inside one 8x8 block, as the kernels
+// use them (AttributePlane): the value at the block's first pixel (bx, by),
+// float(v0 + ddx * (bx - origin_x) + ddy * (by - origin_y)) evaluated in
+// double, and the float steps fdx, fdy. Index 0 = z, 1 = q, 2..5 = color.
+struct BlockPlanes {
+    static constexpr int kZ = 0, kQ = 1, kColor = 2, kCount = 6;
+    float v[kCount];
+    float dx[kCount], dy[kCount];
+};
+
+// A kTriangleBlockMask triangle as the binner stores it: everything the
+// kernels need, computed at setup from its TriangleRecord (make_block_record,
+// triangle_setup.h), so the same pixels come out, from a third of the bytes.
+struct BlockRecord {
+    std::uint64_t mask;      // TriangleRecord::block_mask
+    std::int16_t bx, by;     // the block's first pixel (multiples of 8)
+    std::uint32_t reserved;  // keeps planes 8-byte aligned; 0
+    float z_lo, z_hi;        // bounds of the clamped depth over the block (hierarchical depth)
+    BlockPlanes planes;
+};
+static_assert(sizeof(BlockRecord) == 96, "frame_bins.h documents the memory per triangle");
+
+// The records of one bin chunk. A bin entry's low 32 bits name one: with
+// kBlockRecordIndex set, blocks[index & ~kBlockRecordIndex], else triangles[index].
+struct ChunkRecords {
+    const TriangleRecord* triangles = nullptr;
+    const BlockRecord* blocks = nullptr;
+};
+inline constexpr std::uint32_t kBlockRecordIndex = 1u << 31;
+
 }  // namespace tessera::detail

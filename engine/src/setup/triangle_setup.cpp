@@ -1,5 +1,6 @@
 #include "setup/triangle_setup.h"
 
+#include "setup/block_planes.h"
 #include "setup/raster_limits.h"
 
 #include <algorithm>
@@ -158,6 +159,21 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
         out.color[k] = make_plane(px, py, cq, inv_area2);
     }
     return true;
+}
+
+BlockRecord make_block_record(const TriangleRecord& t) {
+    BlockRecord r;
+    const int bx = t.x0 & ~int(kBlockSize - 1), by = t.y0 & ~int(kBlockSize - 1);
+    r.mask = t.block_mask;
+    r.bx = static_cast<std::int16_t>(bx);
+    r.by = static_cast<std::int16_t>(by);
+    r.reserved = 0;
+    r.planes = block_planes(t, bx, by);
+    const double z_at = plane_value(t.z, double(bx) - t.origin_x, double(by) - t.origin_y);
+    const DepthBounds zb = block_depth_bounds(t.z, z_at, std::abs(double(r.planes.v[BlockPlanes::kZ]) - z_at));
+    r.z_lo = zb.lo;
+    r.z_hi = zb.hi;
+    return r;
 }
 
 }  // namespace tessera::detail

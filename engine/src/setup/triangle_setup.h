@@ -54,4 +54,7 @@ inline std::int64_t edge_at(const EdgeFunction& e, std::int64_t x, std::int64_t 
 bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
                     const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out);
 
+// The compact form of a kTriangleBlockMask record (triangle_record.h).
+BlockRecord make_block_record(const TriangleRecord& t);
+
 }  // namespace tessera::detail
