@@ -104,6 +104,10 @@ void run_memory(const float* records4, const float* records3, const float* strid
         storeu(out.aos3[1] + k, y);
         storeu(out.aos3[2] + k, z);
         storeu(out.soa + k, VF::load_soa(strided + 5 * k, 5, 2));
+        std::int32_t table[kCount], index[kMaxWidth];
+        for (int j = 0; j < kCount; ++j) table[j] = 1000 + j;
+        for (int j = 0; j < W; ++j) index[j] = (37 * (k + j) + 11) % kCount;
+        storeu(out.gathered + k, gather(table, VI::loadu(index)));
     }
     for (int n = 0; n <= W; ++n) {
         for (int k = 0; k < kCount; ++k) out.stored[n][k] = -1.0f;

@@ -149,6 +149,7 @@ TEST_P(SimdOps, AosRecordsBecomeSoaLanesWithoutReadingPastTheEnd) {
         for (int c = 0; c < 4; ++c) EXPECT_EQ(out->aos4[c][k], records4[4 * k + c]) << "record " << k << " c " << c;
         for (int c = 0; c < 3; ++c) EXPECT_EQ(out->aos3[c][k], records3[3 * k + c]) << "record " << k << " c " << c;
         EXPECT_EQ(out->soa[k], strided[5 * k + 2]);
+        EXPECT_EQ(out->gathered[k], 1000 + (37 * k + 11) % kCount) << k;
         EXPECT_EQ(out->aligned[k], records4[k]);
     }
     for (int n = 0; n <= width; ++n) {

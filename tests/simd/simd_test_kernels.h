@@ -38,6 +38,7 @@ struct MemoryOutputs {
     float aos4[4][kCount];   // load_aos4 of kCount records of 4 floats
     float aos3[3][kCount];   // load_aos3 of kCount records of 3 floats
     float soa[kCount];       // load_soa(base, stride 5, component 2), per vector
+    std::int32_t gathered[kCount];  // gather(table, index): table[k] = 1000 + k, index (37 k + 11) % kCount
     float first[kMaxWidth + 1][kCount];   // [n]: load_first(p, n) of the first vector, stored whole
     float stored[kMaxWidth + 1][kCount];  // [n]: store_first(dst, vector of p, n) into a buffer of -1
     float aligned[kCount];   // load then store, aligned

@@ -85,6 +85,10 @@ inline vmask8 cmp_lt(vint8 a, vint8 b) { return vmask8(_mm256_cmpgt_epi32(b.v, a
 inline vmask8 cmp_le(vint8 a, vint8 b) { return ~cmp_gt(a, b); }
 inline vmask8 cmp_ge(vint8 a, vint8 b) { return ~cmp_lt(a, b); }
 inline vint8 select(vmask8 m, vint8 a, vint8 b) { return vint8(_mm256_blendv_epi8(b.v, a.v, m.as_int())); }
+// Lane k = base[index[k]] (indices must be in range).
+inline vint8 gather(const std::int32_t* base, vint8 index) {
+    return vint8(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), index.v, 4));
+}
 
 struct vfloat8 {
     using value_type = float;

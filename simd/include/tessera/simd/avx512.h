@@ -87,6 +87,10 @@ inline vmask16 cmp_le(vint16 a, vint16 b) { return vmask16(_mm512_cmple_epi32_ma
 inline vmask16 cmp_gt(vint16 a, vint16 b) { return vmask16(_mm512_cmpgt_epi32_mask(a.v, b.v)); }
 inline vmask16 cmp_ge(vint16 a, vint16 b) { return vmask16(_mm512_cmpge_epi32_mask(a.v, b.v)); }
 inline vint16 select(vmask16 m, vint16 a, vint16 b) { return vint16(_mm512_mask_blend_epi32(m.m, b.v, a.v)); }
+// Lane k = base[index[k]] (indices must be in range).
+inline vint16 gather(const std::int32_t* base, vint16 index) {
+    return vint16(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), kAllLanes16, index.v, base, 4));
+}
 
 struct vfloat16 {
     using value_type = float;

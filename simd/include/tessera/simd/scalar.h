@@ -85,6 +85,8 @@ inline vmask1 cmp_le(vint1 a, vint1 b) { return vmask1(a.v <= b.v); }
 inline vmask1 cmp_gt(vint1 a, vint1 b) { return vmask1(a.v > b.v); }
 inline vmask1 cmp_ge(vint1 a, vint1 b) { return vmask1(a.v >= b.v); }
 inline vint1 select(vmask1 m, vint1 a, vint1 b) { return m.m ? a : b; }
+// Lane k = base[index[k]] (indices must be in range).
+inline vint1 gather(const std::int32_t* base, vint1 index) { return vint1(base[index.v]); }
 
 template <class T>
 struct vreal1 {

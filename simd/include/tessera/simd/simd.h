@@ -12,7 +12,7 @@
 // even, trunc_to_int, to_float, as_int/as_float bit casts), named
 // comparisons returning masks (cmp_lt, cmp_le, cmp_gt, cmp_ge, cmp_eq,
 // cmp_neq), select(mask, a, b), is_finite, is_nan, mask & | ^ ~, any/all/none,
-// movemask, load/loadu/load_first/load_soa, store/storeu/store_first,
+// movemask, load/loadu/load_first/load_soa, gather (int lanes), store/storeu/store_first,
 // load_aos3/load_aos4 (AoS records to SoA lanes), and log2/exp2/pow (math.h).
 //
 // All of it lives in an inline namespace named after the instruction set

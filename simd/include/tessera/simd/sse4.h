@@ -80,6 +80,11 @@ inline vmask4 cmp_gt(vint4 a, vint4 b) { return vmask4(_mm_cmpgt_epi32(a.v, b.v)
 inline vmask4 cmp_le(vint4 a, vint4 b) { return ~cmp_gt(a, b); }
 inline vmask4 cmp_ge(vint4 a, vint4 b) { return ~cmp_lt(a, b); }
 inline vint4 select(vmask4 m, vint4 a, vint4 b) { return vint4(_mm_blendv_epi8(b.v, a.v, m.as_int())); }
+// Lane k = base[index[k]] (indices must be in range). SSE4 has no gather.
+inline vint4 gather(const std::int32_t* base, vint4 index) {
+    return vint4(_mm_setr_epi32(base[_mm_extract_epi32(index.v, 0)], base[_mm_extract_epi32(index.v, 1)],
+                                base[_mm_extract_epi32(index.v, 2)], base[_mm_extract_epi32(index.v, 3)]));
+}
 
 struct vfloat4 {
     using value_type = float;
