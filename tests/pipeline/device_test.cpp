@@ -130,6 +130,28 @@ TEST(Device, BadDrawsAreReportedAtSubmit) {
     EXPECT_THROW(device.submit(frame, fb), tessera::Error);
 }
 
+TEST(Device, TexturedDrawWithoutTexcoordsIsAnError) {
+    Device device;
+    Framebuffer fb(8, 8);
+    FullScreenQuad quad;
+    const std::uint8_t texel[4] = {1, 2, 3, 4};
+    const tessera::Texture texture(1, 1, texel);
+    Frame frame;
+    frame.draws.push_back(quad.draw({1, 1, 1, 1}));
+    frame.draws[0].state.texture_unit.texture = &texture;
+    try {
+        device.submit(frame, fb);
+        FAIL() << "expected an error";
+    } catch (const tessera::Error& e) {
+        EXPECT_STREQ(e.what(), "draws[0]: state.texture_unit.texture is set but mesh.texcoords is null (a textured "
+                               "draw needs texture coordinates)");
+    }
+    frame.draws[0].state.texture_unit.texture = nullptr;  // untextured: texcoords not needed
+    EXPECT_NO_THROW(device.submit(frame, fb).wait());
+    frame.draws[0].state.texture_unit.mag_filter = tessera::TextureFilter::LinearMipmapLinear;
+    EXPECT_THROW(device.submit(frame, fb), tessera::Error);
+}
+
 TEST(Device, NonFiniteTrianglesAreDroppedAndCounted) {
     Device device;
     Framebuffer fb(16, 16);

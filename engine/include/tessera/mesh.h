@@ -25,6 +25,9 @@ struct Mesh {
     std::size_t vertex_count = 0;
     const std::uint32_t* indices = nullptr;  ///< optional: missing means 0,1,2,...
     std::size_t index_count = 0;             ///< number of indices (when indices != nullptr)
+    /// (s, t) per vertex; required by a textured draw, ignored otherwise.
+    /// Last, so that positional initializers of the fields above still work.
+    const glm::vec2* texcoords = nullptr;
 };
 
 /// A mesh that owns copies of its arrays (for callers that don't want to keep
@@ -36,6 +39,7 @@ struct MeshBuffer {
     std::vector<glm::vec3> normals;  ///< empty, or one per position
     std::vector<glm::vec4> colors;   ///< empty, or one per position
     std::vector<std::uint32_t> indices;  ///< empty: vertices in order
+    std::vector<glm::vec2> texcoords;    ///< empty, or one per position
 
     /// Copies a borrowed mesh's arrays.
     static MeshBuffer copy_of(const Mesh& m) {
@@ -44,6 +48,7 @@ struct MeshBuffer {
         b.positions.assign(m.positions, m.positions + m.vertex_count);
         if (m.normals) b.normals.assign(m.normals, m.normals + m.vertex_count);
         if (m.colors) b.colors.assign(m.colors, m.colors + m.vertex_count);
+        if (m.texcoords) b.texcoords.assign(m.texcoords, m.texcoords + m.vertex_count);
         if (m.indices) b.indices.assign(m.indices, m.indices + m.index_count);
         return b;
     }
@@ -54,6 +59,7 @@ struct MeshBuffer {
         m.positions = positions.data();
         m.normals = normals.empty() ? nullptr : normals.data();
         m.colors = colors.empty() ? nullptr : colors.data();
+        m.texcoords = texcoords.empty() ? nullptr : texcoords.data();
         m.vertex_count = positions.size();
         m.indices = indices.empty() ? nullptr : indices.data();
         m.index_count = indices.size();

@@ -11,6 +11,8 @@
 /// Clip planes are in the object's own coordinates; the engine transforms them.
 #pragma once
 
+#include <tessera/texture.h>
+
 #include <glm/glm.hpp>
 
 #include <array>
@@ -83,6 +85,10 @@ struct DrawState {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     BlendMode blend = BlendMode::None;
+
+    /// Texturing (texture.h): on when texture_unit.texture is set; the mesh
+    /// then needs texcoords.
+    TextureUnit texture_unit{};
 };
 
 }  // namespace tessera

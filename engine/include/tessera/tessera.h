@@ -8,3 +8,4 @@
 #include <tessera/framebuffer.h>
 #include <tessera/mesh.h>
 #include <tessera/state.h>
+#include <tessera/texture.h>

@@ -57,6 +57,13 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
             if (!(a.x >= 0.0f && a.y >= 0.0f && a.z >= 0.0f) || !std::isfinite(a.x + a.y + a.z))
                 fail(i, "state.lights[" + std::to_string(l) + "].attenuation must be finite and >= 0");
         }
+        const TextureUnit& tu = s.texture_unit;
+        if (tu.texture && !m.texcoords && m.vertex_count > 0)
+            fail(i, "state.texture_unit.texture is set but mesh.texcoords is null (a textured draw needs texture coordinates)");
+        if (tu.mag_filter != TextureFilter::Nearest && tu.mag_filter != TextureFilter::Linear)
+            fail(i, "state.texture_unit.mag_filter must be Nearest or Linear");
+        if (!std::isfinite(tu.env_color.r + tu.env_color.g + tu.env_color.b + tu.env_color.a))
+            fail(i, "state.texture_unit.env_color must be finite");
         for (const Material* mat : {&s.front_material, &s.back_material})
             if (!(mat->shininess >= 0.0f) || !std::isfinite(mat->shininess))
                 fail(i, "state material shininess must be a finite number >= 0");
