@@ -34,9 +34,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
-if(TESSERA_BUILD_APPS OR TESSERA_BUILD_TESTS)
-  include(TesseraOpenImageIO)
-endif()
+include(TesseraOpenImageIO)  # the scene loader reads texture images
 
 add_subdirectory(simd)
 add_subdirectory(engine)

@@ -2,6 +2,7 @@
 
 #include "lighting.h"
 #include "mesh_builder.h"
+#include "texture_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -112,6 +113,7 @@ TextureDesc parse_texture(const Value& v, const std::filesystem::path& base_dir)
                                   {"blend", TextureEnv::Blend}},
                                  t.env);
     t.env_color = clamped(o.get_color("env_color", t.env_color));
+    t.image = read_texture_file(t.file, file.path);
     return t;
 }
 

@@ -79,6 +79,7 @@ tessera::Mesh MeshData::view() const {
     m.positions = positions.data();
     m.normals = normals.empty() ? nullptr : normals.data();
     m.colors = colors.empty() ? nullptr : colors.data();
+    m.texcoords = texcoords.empty() ? nullptr : texcoords.data();
     m.vertex_count = positions.size();
     m.indices = indices.empty() ? nullptr : indices.data();
     m.index_count = indices.size();
@@ -95,7 +96,18 @@ tessera::Frame Scene::make_frame() const {
         // Points and lines are parsed into the Scene but the engine cannot
         // draw them yet (issue 6): they are left out of the frame for now.
         if (!is_triangle_primitive(o.mesh.primitive)) continue;
-        frame.draws.push_back(tessera::Draw{o.mesh.view(), o.state});
+        tessera::Draw draw{o.mesh.view(), o.state};
+        if (o.texture) {
+            TextureUnit& unit = draw.state.texture_unit;
+            unit.texture = o.texture->image.get();
+            unit.min_filter = o.texture->min_filter;
+            unit.mag_filter = o.texture->mag_filter;
+            unit.wrap_s = o.texture->wrap_s;
+            unit.wrap_t = o.texture->wrap_t;
+            unit.env = o.texture->env;
+            unit.env_color = o.texture->env_color;
+        }
+        frame.draws.push_back(draw);
     }
     return frame;
 }

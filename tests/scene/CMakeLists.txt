@@ -13,4 +13,5 @@ tessera_test(tessera_scene_test
     scene_obj_test.cpp
     scene_normals_test.cpp
     scene_models_test.cpp
-  LIBS tessera_scene ZLIB::ZLIB)
+    scene_texture_test.cpp
+  LIBS tessera_scene ZLIB::ZLIB OpenImageIO::OpenImageIO)

@@ -2,6 +2,7 @@
 // v colors, vt, vn, negative indices, w ignored, non-finite coordinates,
 // vertices distinct per (v, vt, vn); errors; gzip.
 #include "scene_test_util.h"
+#include "texture_image_util.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -96,7 +97,7 @@ TEST(SceneObj, NormalsCountOnlyIfEveryCornerHasOne) {
 
 TEST(SceneObj, TexturedObjectNeedsTexcoordsOnEveryCorner) {
     TempDir dir;
-    dir.write("tex.png", "x");
+    write_png_2x2(dir.path() / "tex.png");
     dir.write("part.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 3 2\n");
     EXPECT_TRUE(starts_with(load_error(dir, "part.obj", R"("texture": {"file": "tex.png"})"),
                             "objects[0].texture: the mesh has texture coordinates on some face corners only"));

@@ -1,6 +1,7 @@
 // `objects[i]`: per-object state keys and their defaults, transforms, clip
 // planes, the keys of issue 6, and the Frame a Scene makes.
 #include "scene_test_util.h"
+#include "texture_image_util.h"
 
 #include <gtest/gtest.h>
 
@@ -151,7 +152,7 @@ TEST(SceneObject, PointSizeAndLineWidth) {
 
 TEST(SceneObject, TextureDefaultsAndKeys) {
     TempDir dir;
-    dir.write("tex.png", "not really a png: the loader only checks that the file exists");
+    write_png_2x2(dir.path() / "tex.png");
     const auto parse_in_dir = [&](const std::string& keys) {
         return parse(document(object(kTexturedTriangle, keys)), dir.path()).objects.at(0);
     };
@@ -179,7 +180,7 @@ TEST(SceneObject, TextureDefaultsAndKeys) {
 
 TEST(SceneObject, TextureErrors) {
     TempDir dir;
-    dir.write("tex.png", "x");
+    write_png_2x2(dir.path() / "tex.png");
     const auto error_in_dir = [&](const std::string& mesh, const std::string& keys) {
         return error_of(document(object(mesh, keys)), dir.path());
     };

@@ -16,11 +16,13 @@
 #include <tessera/export.h>
 #include <tessera/mesh.h>
 #include <tessera/state.h>
+#include <tessera/texture.h>
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,11 +58,10 @@ struct TESSERA_API MeshData {
     tessera::Mesh view() const;
 };
 
-enum class TextureFilter : std::uint8_t {
-    Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear
-};
-enum class TextureWrap : std::uint8_t { Repeat, ClampToEdge };
-enum class TextureEnv : std::uint8_t { Modulate, Replace, Decal, Add, Blend };
+// The engine's texture enums (tessera/texture.h), under the scene's names too.
+using tessera::TextureEnv;
+using tessera::TextureFilter;
+using tessera::TextureWrap;
 enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };
 
 struct TextureDesc {
@@ -70,6 +71,8 @@ struct TextureDesc {
     TextureWrap wrap_s = TextureWrap::Repeat, wrap_t = TextureWrap::Repeat;
     TextureEnv env = TextureEnv::Modulate;
     glm::vec4 env_color{0.0f};  ///< clamped to [0,1]
+    /// The file's texels and mip chain, read when the scene is loaded.
+    std::shared_ptr<const tessera::Texture> image;
 };
 
 struct FogDesc {
