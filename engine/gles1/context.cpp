@@ -170,6 +170,7 @@ void Context::set_capability(GLenum cap, bool on) {
             if (on) color(current_color_);  // GL: the material tracks the current color at once
             break;
         case GL_DITHER: break;  // no dithering: output is exact (pipeline.md 6)
+        case GL_TEXTURE_2D: texture_2d_ = on; break;
         default: set_error(GL_INVALID_ENUM);
     }
 }
@@ -189,6 +190,8 @@ GLboolean Context::is_enabled(GLenum cap) {
         case GL_VERTEX_ARRAY: return vertex_array_.enabled;
         case GL_NORMAL_ARRAY: return normal_array_.enabled;
         case GL_COLOR_ARRAY: return color_array_.enabled;
+        case GL_TEXTURE_2D: return texture_2d_;
+        case GL_TEXTURE_COORD_ARRAY: return texcoord_array_.enabled;
         default: set_error(GL_INVALID_ENUM); return GL_FALSE;
     }
 }
@@ -245,6 +248,7 @@ void Context::client_state(GLenum array, bool on) {
         case GL_VERTEX_ARRAY: vertex_array_.enabled = on; break;
         case GL_NORMAL_ARRAY: normal_array_.enabled = on; break;
         case GL_COLOR_ARRAY: color_array_.enabled = on; break;
+        case GL_TEXTURE_COORD_ARRAY: texcoord_array_.enabled = on; break;
         default: set_error(GL_INVALID_ENUM);
     }
 }
@@ -294,6 +298,14 @@ bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& o
             const std::uint8_t* src = cb + (first + i) * cstride;
             if (bytes) out.colors[i] = glm::vec4(src[0], src[1], src[2], src[3]) / 255.0f;
             else std::memcpy(&out.colors[i], src, 4 * sizeof(float));
+        }
+    }
+    if (texture_2d_) {
+        out.texcoords.assign(count, glm::vec2(0.0f));  // GL's current texture coordinate
+        if (texcoord_array_.enabled && texcoord_array_.pointer) {
+            const auto* tb = static_cast<const std::uint8_t*>(texcoord_array_.pointer);
+            const std::size_t tstride = texcoord_array_.stride ? texcoord_array_.stride : texcoord_array_.size * sizeof(float);
+            for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.texcoords[i], tb + (first + i) * tstride, 2 * sizeof(float));
         }
     }
     return true;
@@ -350,6 +362,22 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         d.mesh.index_count = storage->indices.size();
     }
     d.state = current_state();
+    if (texture_2d_) {
+        // An incomplete texture draws as if texturing were off (GL ES 1.1 3.8.10).
+        TextureObject& tex = textures_.bound();
+        storage->texture = tex.complete_texture();
+        if (storage->texture) {
+            TextureUnit& u = d.state.texture_unit;
+            u.texture = storage->texture.get();
+            u.min_filter = tex.min_filter;
+            u.mag_filter = tex.mag_filter;
+            u.wrap_s = tex.wrap_s;
+            u.wrap_t = tex.wrap_t;
+            u.env = tex_env_;
+            u.env_color = tex_env_color_;
+            d.mesh.texcoords = storage->texcoords.data();
+        }
+    }
     pending_->frame.draws.push_back(d);
     pending_->storage.push_back(std::move(storage));
     return true;
@@ -408,6 +436,113 @@ void Context::reclaim(bool wait_all) {
 }
 
 void Context::flush() { submit_pending(); }
+
+void Context::gen_textures(GLsizei n, GLuint* names) {
+    if (n < 0) return set_error(GL_INVALID_VALUE);
+    if (names) textures_.gen(n, names);
+}
+
+void Context::delete_textures(GLsizei n, const GLuint* names) {
+    if (n < 0) return set_error(GL_INVALID_VALUE);
+    if (names) textures_.remove(n, names);  // frames in flight keep their Texture (DrawStorage)
+}
+
+void Context::bind_texture(GLenum target, GLuint name) {
+    if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
+    textures_.bind(name);
+}
+
+void Context::pixel_store(GLenum pname, GLint param) {
+    if (pname != GL_UNPACK_ALIGNMENT) return set_error(GL_INVALID_ENUM);  // GL_PACK_ALIGNMENT: no glReadPixels
+    if (param != 1 && param != 2 && param != 4 && param != 8) return set_error(GL_INVALID_VALUE);
+    unpack_alignment_ = param;
+}
+
+void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                           GLint border, GLenum format, GLenum type, const void* pixels) {
+    if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
+    TextureFormat tf;
+    if (!texture_format_of(format, tf)) return set_error(GL_INVALID_ENUM);
+    if (type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);  // packed 565/4444/5551: not supported
+    TextureFormat internal;
+    if (!texture_format_of(GLenum(internalformat), internal)) return set_error(GL_INVALID_VALUE);
+    constexpr int kMaxLevel = 14;  // log2(Texture::kMaxSize)
+    if (level < 0 || level > kMaxLevel || width < 0 || height < 0 || border != 0) return set_error(GL_INVALID_VALUE);
+    if (width > Texture::kMaxSize || height > Texture::kMaxSize) return set_error(GL_INVALID_VALUE);
+    if (internal != tf) return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
+    TextureObject& tex = textures_.bound();
+    if (tex.levels.size() <= std::size_t(level)) tex.levels.resize(std::size_t(level) + 1);
+    TextureObject::Image& img = tex.levels[std::size_t(level)];
+    img.defined = width > 0 && height > 0;
+    img.width = width;
+    img.height = height;
+    img.format = tf;
+    img.rgba = unpack_texels(format, width, height, unpack_alignment_, pixels);
+    tex.built_valid = false;
+}
+
+void Context::tex_parameter(GLenum target, GLenum pname, GLfloat param) {
+    if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
+    TextureObject& tex = textures_.bound();
+    const GLenum v = GLenum(GLint(param));
+    switch (pname) {
+        case GL_TEXTURE_MIN_FILTER:
+            switch (v) {
+                case GL_NEAREST: tex.min_filter = TextureFilter::Nearest; break;
+                case GL_LINEAR: tex.min_filter = TextureFilter::Linear; break;
+                case GL_NEAREST_MIPMAP_NEAREST: tex.min_filter = TextureFilter::NearestMipmapNearest; break;
+                case GL_LINEAR_MIPMAP_NEAREST: tex.min_filter = TextureFilter::LinearMipmapNearest; break;
+                case GL_NEAREST_MIPMAP_LINEAR: tex.min_filter = TextureFilter::NearestMipmapLinear; break;
+                case GL_LINEAR_MIPMAP_LINEAR: tex.min_filter = TextureFilter::LinearMipmapLinear; break;
+                default: return set_error(GL_INVALID_ENUM);
+            }
+            break;
+        case GL_TEXTURE_MAG_FILTER:
+            if (v == GL_NEAREST) tex.mag_filter = TextureFilter::Nearest;
+            else if (v == GL_LINEAR) tex.mag_filter = TextureFilter::Linear;
+            else return set_error(GL_INVALID_ENUM);
+            break;
+        case GL_TEXTURE_WRAP_S:
+        case GL_TEXTURE_WRAP_T: {
+            TextureWrap w;
+            if (v == GL_REPEAT) w = TextureWrap::Repeat;
+            else if (v == GL_CLAMP_TO_EDGE) w = TextureWrap::ClampToEdge;
+            else return set_error(GL_INVALID_ENUM);
+            (pname == GL_TEXTURE_WRAP_S ? tex.wrap_s : tex.wrap_t) = w;
+            break;
+        }
+        case GL_GENERATE_MIPMAP:
+            if (v != GL_TRUE && v != GL_FALSE) return set_error(GL_INVALID_ENUM);
+            tex.generate_mipmap = v == GL_TRUE;
+            break;
+        default: return set_error(GL_INVALID_ENUM);
+    }
+    tex.built_valid = false;  // completeness depends on the filter
+}
+
+void Context::tex_env(GLenum target, GLenum pname, const GLfloat* p, int count) {
+    if (target != GL_TEXTURE_ENV) return set_error(GL_INVALID_ENUM);
+    if (pname == GL_TEXTURE_ENV_COLOR) {
+        if (count != 4) return set_error(GL_INVALID_ENUM);  // a vector: glTexEnvfv only
+        tex_env_color_ = glm::clamp(vec4_of(p), 0.0f, 1.0f);
+        return;
+    }
+    if (pname != GL_TEXTURE_ENV_MODE) return set_error(GL_INVALID_ENUM);
+    switch (GLenum(GLint(p[0]))) {
+        case GL_MODULATE: tex_env_ = TextureEnv::Modulate; break;
+        case GL_REPLACE: tex_env_ = TextureEnv::Replace; break;
+        case GL_DECAL: tex_env_ = TextureEnv::Decal; break;
+        case GL_ADD: tex_env_ = TextureEnv::Add; break;
+        case GL_BLEND: tex_env_ = TextureEnv::Blend; break;
+        default: return set_error(GL_INVALID_ENUM);
+    }
+}
+
+void Context::texcoord_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
+    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);  // GL_SHORT, GL_BYTE, GL_FIXED: not supported
+    texcoord_array_ = {texcoord_array_.enabled, size, type, stride, p};
+}
 
 void Context::finish() {
     submit_pending();

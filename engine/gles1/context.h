@@ -5,6 +5,8 @@
 #include <tessera/device.h>
 #include <tessera/gles1.h>
 
+#include "texture_objects.h"
+
 #include <glm/glm.hpp>
 
 #include <array>
@@ -54,6 +56,18 @@ public:
     void flush();
     void finish();
 
+    // Textures (texture_objects.h).
+    void gen_textures(GLsizei n, GLuint* names);
+    void delete_textures(GLsizei n, const GLuint* names);
+    void bind_texture(GLenum target, GLuint name);
+    GLboolean is_texture(GLuint name) const { return textures_.is_texture(name); }
+    void pixel_store(GLenum pname, GLint param);
+    void tex_image_2d(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                      GLenum format, GLenum type, const void* pixels);
+    void tex_parameter(GLenum target, GLenum pname, GLfloat param);
+    void tex_env(GLenum target, GLenum pname, const GLfloat* params, int count);
+    void texcoord_pointer(GLint size, GLenum type, GLsizei stride, const void* p);
+
 private:
     struct ArrayPointer {
         bool enabled = false;
@@ -76,6 +90,8 @@ private:
         std::vector<glm::vec4> positions, colors;
         std::vector<glm::vec3> normals;
         std::vector<std::uint32_t> indices;
+        std::vector<glm::vec2> texcoords;
+        std::shared_ptr<const Texture> texture;  // alive until the frame is done
     };
     struct PendingFrame {
         Frame frame;
@@ -115,6 +131,13 @@ private:
     glm::vec4 current_color_{1.0f};
     glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};
     ArrayPointer vertex_array_{}, normal_array_{}, color_array_{};
+
+    TextureObjects textures_;
+    bool texture_2d_ = false;  // glEnable(GL_TEXTURE_2D)
+    ArrayPointer texcoord_array_{false, 4, GL_FLOAT, 0, nullptr};
+    TextureEnv tex_env_ = TextureEnv::Modulate;
+    glm::vec4 tex_env_color_{0.0f};
+    int unpack_alignment_ = 4;
 
     std::unique_ptr<PendingFrame> pending_;
     std::deque<std::unique_ptr<PendingFrame>> in_flight_;

@@ -124,6 +124,40 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indic
 }
 void glFlush(void) { with_context([&](Context& c) { c.flush(); }); }
 void glFinish(void) { with_context([&](Context& c) { c.finish(); }); }
+void glGenTextures(GLsizei n, GLuint* t) { with_context([&](Context& c) { c.gen_textures(n, t); }); }
+void glDeleteTextures(GLsizei n, const GLuint* t) { with_context([&](Context& c) { c.delete_textures(n, t); }); }
+void glBindTexture(GLenum target, GLuint t) { with_context([&](Context& c) { c.bind_texture(target, t); }); }
+GLboolean glIsTexture(GLuint t) {
+    GLboolean r = GL_FALSE;
+    with_context([&](Context& c) { r = c.is_texture(t); });
+    return r;
+}
+void glPixelStorei(GLenum pname, GLint param) { with_context([&](Context& c) { c.pixel_store(pname, param); }); }
+void glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                  GLenum format, GLenum type, const GLvoid* pixels) {
+    with_context([&](Context& c) {
+        c.tex_image_2d(target, level, internalformat, width, height, border, format, type, pixels);
+    });
+}
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.tex_parameter(target, pname, param); });
+}
+void glTexParameteri(GLenum target, GLenum pname, GLint param) {
+    with_context([&](Context& c) { c.tex_parameter(target, pname, GLfloat(param)); });
+}
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.tex_env(target, pname, &param, 1); });
+}
+void glTexEnvi(GLenum target, GLenum pname, GLint param) {
+    const GLfloat f = GLfloat(param);
+    with_context([&](Context& c) { c.tex_env(target, pname, &f, 1); });
+}
+void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) { c.tex_env(target, pname, params, pname == GL_TEXTURE_ENV_COLOR ? 4 : 1); });
+}
+void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+    with_context([&](Context& c) { c.texcoord_pointer(size, type, stride, p); });
+}
 GLenum glGetError(void) {
     if (!tessera::gles1::t_current) {
         const GLenum e = tessera::gles1::t_no_context_error;

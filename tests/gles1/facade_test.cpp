@@ -18,6 +18,30 @@ using tessera::scene::Scene;
 
 GLenum gl_compare(tessera::CompareFunc f) { return GL_NEVER + static_cast<GLenum>(f); }
 
+GLint gl_filter(tessera::TextureFilter f) {
+    static const GLint names[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                  GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+    return names[static_cast<int>(f)];
+}
+
+// Binds the object's texture as GL code would: every level uploaded (the
+// scene's levels, so both paths sample the same mips), parameters, env.
+void bind_texture_with_gl(const tessera::scene::TextureDesc& t, GLuint name) {
+    glBindTexture(GL_TEXTURE_2D, name);
+    const tessera::Texture& tex = *t.image;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int l = 0; l < tex.level_count(); ++l)
+        glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA, tex.level_width(l), tex.level_height(l), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     tex.level_texels(l));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, gl_filter(t.min_filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, gl_filter(t.mag_filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, t.wrap_s == tessera::TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, t.wrap_t == tessera::TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    static const GLint envs[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_ADD, GL_BLEND};
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, envs[static_cast<int>(t.env)]);
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, glm::value_ptr(t.env_color));
+}
+
 void set_material(GLenum face, const tessera::Material& m) {
     glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
     glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
@@ -103,6 +127,17 @@ void draw_with_gl(const Scene& scene) {
         glNormalPointer(GL_FLOAT, 0, m.normals.data());
         m.colors.empty() ? glDisableClientState(GL_COLOR_ARRAY) : glEnableClientState(GL_COLOR_ARRAY);
         glColorPointer(4, GL_FLOAT, 0, m.colors.data());
+        if (o.texture) {
+            GLuint name = 0;
+            glGenTextures(1, &name);
+            bind_texture_with_gl(*o.texture, name);
+            glEnable(GL_TEXTURE_2D);
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glTexCoordPointer(2, GL_FLOAT, 0, m.texcoords.data());
+        } else {
+            glDisable(GL_TEXTURE_2D);
+            glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+        }
         if (m.indices.empty())
             glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.positions.size()));
         else

@@ -14,6 +14,22 @@
 /// the viewport must cover the whole framebuffer (other viewports set
 /// GL_INVALID_VALUE). Vertex arrays are read at the draw call, as in GL.
 ///
+/// Textures (one unit, GL_TEXTURE_2D): glGenTextures, glBindTexture,
+/// glDeleteTextures, glIsTexture, glTexImage2D with GL_UNSIGNED_BYTE texels
+/// of GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA or GL_ALPHA
+/// (internalformat must equal format, as in GL ES; glPixelStorei's
+/// GL_UNPACK_ALIGNMENT applies; sizes need not be powers of two, as with
+/// OES_texture_npot), glTexParameter[fi] (min/mag filter, wrap, and
+/// GL_GENERATE_MIPMAP), glTexEnv[fi] and glTexEnvfv (GL_TEXTURE_ENV_MODE,
+/// GL_TEXTURE_ENV_COLOR), glTexCoordPointer (GL_FLOAT, size 2 to 4: s and t
+/// are used, r and q ignored), GL_TEXTURE_COORD_ARRAY and GL_TEXTURE_2D.
+/// Mipmaps follow GL ES 1.1: a mipmapped min filter needs every level
+/// uploaded (else the texture is incomplete and draws as if texturing were
+/// off), unless GL_GENERATE_MIPMAP is on, which makes the levels from level
+/// 0 with tessera's box filter (tessera/texture.h). Without a texture
+/// coordinate array every vertex has texture coordinate (0, 0) (GL's
+/// default current value). The texture matrix is not supported.
+///
 /// Threads: a context is current on at most one thread; each thread has its
 /// own current context (the one piece of thread-local state in tessera, as
 /// GL's model requires). Frames are submitted to the device at glClear after
@@ -118,6 +134,35 @@ typedef float GLclampf;
 #define GL_ONE_MINUS_SRC_ALPHA 0x0303
 #define GL_DEPTH_BUFFER_BIT 0x00000100
 #define GL_COLOR_BUFFER_BIT 0x00004000
+/* Textures */
+#define GL_TEXTURE_2D 0x0DE1
+#define GL_TEXTURE_COORD_ARRAY 0x8078
+#define GL_ALPHA 0x1906
+#define GL_RGB 0x1907
+#define GL_RGBA 0x1908
+#define GL_LUMINANCE 0x1909
+#define GL_LUMINANCE_ALPHA 0x190A
+#define GL_UNPACK_ALIGNMENT 0x0CF5
+#define GL_NEAREST 0x2600
+#define GL_LINEAR 0x2601
+#define GL_NEAREST_MIPMAP_NEAREST 0x2700
+#define GL_LINEAR_MIPMAP_NEAREST 0x2701
+#define GL_NEAREST_MIPMAP_LINEAR 0x2702
+#define GL_LINEAR_MIPMAP_LINEAR 0x2703
+#define GL_TEXTURE_MAG_FILTER 0x2800
+#define GL_TEXTURE_MIN_FILTER 0x2801
+#define GL_TEXTURE_WRAP_S 0x2802
+#define GL_TEXTURE_WRAP_T 0x2803
+#define GL_REPEAT 0x2901
+#define GL_CLAMP_TO_EDGE 0x812F
+#define GL_GENERATE_MIPMAP 0x8191
+#define GL_TEXTURE_ENV 0x2300
+#define GL_TEXTURE_ENV_MODE 0x2200
+#define GL_TEXTURE_ENV_COLOR 0x2201
+#define GL_MODULATE 0x2100
+#define GL_DECAL 0x2101
+#define GL_ADD 0x0104
+#define GL_REPLACE 0x1E01
 
 namespace tessera::gles1 {
 
@@ -179,4 +224,17 @@ TESSERA_API void glDrawElements(GLenum mode, GLsizei count, GLenum type, const G
 TESSERA_API void glFlush(void);
 TESSERA_API void glFinish(void);
 TESSERA_API GLenum glGetError(void);
+TESSERA_API void glGenTextures(GLsizei n, GLuint* textures);
+TESSERA_API void glDeleteTextures(GLsizei n, const GLuint* textures);
+TESSERA_API void glBindTexture(GLenum target, GLuint texture);
+TESSERA_API GLboolean glIsTexture(GLuint texture);
+TESSERA_API void glPixelStorei(GLenum pname, GLint param);
+TESSERA_API void glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                              GLint border, GLenum format, GLenum type, const GLvoid* pixels);
+TESSERA_API void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+TESSERA_API void glTexParameteri(GLenum target, GLenum pname, GLint param);
+TESSERA_API void glTexEnvf(GLenum target, GLenum pname, GLfloat param);
+TESSERA_API void glTexEnvi(GLenum target, GLenum pname, GLint param);
+TESSERA_API void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params);
+TESSERA_API void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
 }

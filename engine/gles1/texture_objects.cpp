@@ -1,0 +1,91 @@
+#include "texture_objects.h"
+
+#include <tessera/error.h>
+
+namespace tessera::gles1 {
+
+bool texture_format_of(GLenum format, TextureFormat& out) {
+    switch (format) {
+        case GL_RGBA: out = TextureFormat::RGBA; return true;
+        case GL_RGB: out = TextureFormat::RGB; return true;
+        case GL_LUMINANCE: out = TextureFormat::Luminance; return true;
+        case GL_LUMINANCE_ALPHA: out = TextureFormat::LuminanceAlpha; return true;
+        case GL_ALPHA: out = TextureFormat::Alpha; return true;
+        default: return false;
+    }
+}
+
+std::vector<std::uint8_t> unpack_texels(GLenum format, int width, int height, int alignment, const void* pixels) {
+    std::vector<std::uint8_t> rgba(std::size_t(width) * height * 4, 0);
+    if (!pixels) return rgba;
+    const int channels = format == GL_RGBA ? 4 : format == GL_RGB ? 3 : format == GL_LUMINANCE_ALPHA ? 2 : 1;
+    const std::size_t row = std::size_t(width) * channels;
+    const std::size_t stride = (row + alignment - 1) / std::size_t(alignment) * alignment;
+    const auto* src_rows = static_cast<const std::uint8_t*>(pixels);
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* s = src_rows + std::size_t(y) * stride;  // GL: the first row is t = 0
+        std::uint8_t* d = rgba.data() + std::size_t(y) * width * 4;
+        for (int x = 0; x < width; ++x, s += channels, d += 4) {
+            switch (format) {
+                case GL_RGBA: d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = s[3]; break;
+                case GL_RGB: d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = 255; break;
+                case GL_LUMINANCE: d[0] = d[1] = d[2] = s[0]; d[3] = 255; break;
+                case GL_LUMINANCE_ALPHA: d[0] = d[1] = d[2] = s[0]; d[3] = s[1]; break;
+                default: d[0] = d[1] = d[2] = 0; d[3] = s[0]; break;  // GL_ALPHA
+            }
+        }
+    }
+    return rgba;
+}
+
+std::shared_ptr<const Texture> TextureObject::complete_texture() {
+    if (built_valid) return built;
+    built_valid = true;
+    built.reset();
+    if (levels.empty() || !levels[0].defined) return built;
+    const Image& l0 = levels[0];
+    const bool mipmapped = min_filter != TextureFilter::Nearest && min_filter != TextureFilter::Linear;
+    if (!mipmapped || generate_mipmap) {
+        // One level sampled, or the chain generated from level 0 by the same
+        // box filter as tessera::Texture's.
+        built = std::make_shared<const Texture>(TextureImage{l0.width, l0.height, l0.rgba.data()}, l0.format);
+        return built;
+    }
+    std::vector<TextureImage> chain;
+    int w = l0.width, h = l0.height;
+    for (std::size_t n = 0;; ++n) {
+        if (n >= levels.size() || !levels[n].defined || levels[n].width != w || levels[n].height != h ||
+            levels[n].format != l0.format)
+            return built;  // incomplete
+        chain.push_back(TextureImage{w, h, levels[n].rgba.data()});
+        if (w == 1 && h == 1) break;
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+    }
+    built = std::make_shared<const Texture>(Texture::from_levels(chain, l0.format));
+    return built;
+}
+
+void TextureObjects::gen(GLsizei n, GLuint* names) {
+    for (GLsizei i = 0; i < n; ++i) {
+        while (objects_.count(next_name_) || next_name_ == 0) ++next_name_;
+        names[i] = next_name_;
+        objects_[next_name_];  // GL ES 1.1: a generated name is in use
+        ++next_name_;
+    }
+}
+
+void TextureObjects::remove(GLsizei n, const GLuint* names) {
+    for (GLsizei i = 0; i < n; ++i) {
+        if (names[i] == 0) continue;  // silently ignored, as GL does
+        objects_.erase(names[i]);
+        if (bound_ == names[i]) bound_ = 0;
+    }
+}
+
+void TextureObjects::bind(GLuint name) {
+    objects_[name];
+    bound_ = name;
+}
+
+}  // namespace tessera::gles1

@@ -1,0 +1,130 @@
+// GL ES 1.1 texture calls of the facade: names, uploads, parameters and the
+// texture environment with GL's error semantics; completeness (a mipmapped
+// min filter needs every level, or GL_GENERATE_MIPMAP) and what is drawn.
+#include <tessera/gles1.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+namespace {
+
+class Gles1Texture : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ctx_ = tessera::gles1::create_context(device_, fb_);
+        tessera::gles1::make_current(ctx_);
+    }
+    void TearDown() override { tessera::gles1::destroy_context(ctx_); }
+
+    std::array<int, 4> pixel(int x, int y) const {
+        const std::uint8_t* p = fb_.color_row(y) + 4 * x;
+        return {p[0], p[1], p[2], p[3]};
+    }
+    // A full-screen quad with texture coordinates 0..1, unlit, white.
+    void draw_textured_quad() {
+        static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+        static const GLfloat st[] = {0, 0, 1, 0, 1, 1, 0, 1};
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, quad);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, st);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+        glFinish();
+    }
+
+    tessera::Device device_;
+    tessera::Framebuffer fb_{8, 8};
+    tessera::gles1::Context* ctx_ = nullptr;
+};
+
+const std::uint8_t kRed4x4[4 * 4 * 4] = {
+#define R 200, 0, 0, 255
+    R, R, R, R, R, R, R, R, R, R, R, R, R, R, R, R
+#undef R
+};
+
+TEST_F(Gles1Texture, NamesBindAndDelete) {
+    GLuint names[3] = {};
+    glGenTextures(3, names);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_NE(names[0], 0u);
+    EXPECT_NE(names[0], names[1]);
+    EXPECT_NE(names[1], names[2]);
+    EXPECT_TRUE(glIsTexture(names[1]));
+    glDeleteTextures(1, &names[1]);
+    EXPECT_FALSE(glIsTexture(names[1]));
+    EXPECT_FALSE(glIsTexture(0));
+    glGenTextures(-1, names);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glDeleteTextures(-1, names);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glBindTexture(0x1234, names[0]);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glBindTexture(GL_TEXTURE_2D, 77);  // an unused name becomes a texture when bound
+    EXPECT_TRUE(glIsTexture(77));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(Gles1Texture, TexImageErrors) {
+    glTexImage2D(0x1234, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 0x1234, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_FLOAT, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexImage2D(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, -4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_TEXTURE_2D, 0, 3, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);  // desktop-style count
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 3);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glPixelStorei(0x1234, 4);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+}
+
+TEST_F(Gles1Texture, ParameterAndEnvErrors) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // not a mag filter
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, 0x2900);  // GL_CLAMP: not in GL ES
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexParameterf(0x1234, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexParameteri(GL_TEXTURE_2D, 0x1234, GL_LINEAR);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLfloat(GL_CLAMP_TO_EDGE));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, 0x1234);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, 1.0f);  // a vector: only glTexEnvfv
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexEnvi(0x1234, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    const GLfloat color[4] = {1, 0.5f, 0, 2};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, color);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glTexCoordPointer(1, GL_FLOAT, 0, color);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexCoordPointer(2, GL_UNSIGNED_BYTE, 0, color);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glEnable(GL_TEXTURE_2D);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    EXPECT_TRUE(glIsEnabled(GL_TEXTURE_2D));
+    EXPECT_TRUE(glIsEnabled(GL_TEXTURE_COORD_ARRAY));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
