@@ -32,7 +32,9 @@ namespace tessera::glreplay {
     X(GetError) X(GetString) X(LightModelfv) X(LightModeli) X(Lightf) X(Lightfv) X(LineWidth)         \
     X(LoadMatrixf) X(Materialf) X(Materialfv) X(MatrixMode) X(Normal3f) X(NormalPointer)              \
     X(PixelStorei) X(PointSize) X(ReadPixels) X(RenderbufferStorage) X(Scissor) X(ShadeModel)         \
-    X(VertexPointer) X(Viewport)
+    X(VertexPointer) X(Viewport)                                                                      \
+    X(BindTexture) X(DeleteTextures) X(GenTextures) X(TexCoordPointer) X(TexEnvfv) X(TexEnvi)         \
+    X(TexImage2D) X(TexParameteri)
 
 struct GlApi {
 #define TESSERA_GL_REPLAY_MEMBER(name) decltype(&::gl##name) name = nullptr;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 namespace tessera::conformance {
 
@@ -18,9 +19,61 @@ using tessera::scene::Object;
 using tessera::scene::PrimitiveKind;
 using tessera::scene::Scene;
 
+GLint gl_filter(TextureFilter f) {
+    switch (f) {
+    case TextureFilter::Nearest: return GL_NEAREST;
+    case TextureFilter::Linear: return GL_LINEAR;
+    case TextureFilter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
+    case TextureFilter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
+    case TextureFilter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
+    case TextureFilter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
+    }
+    return GL_LINEAR;
+}
+
+GLint gl_wrap(TextureWrap w) { return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
+
+GLint gl_env(TextureEnv e) {
+    switch (e) {
+    case TextureEnv::Modulate: return GL_MODULATE;
+    case TextureEnv::Replace: return GL_REPLACE;
+    case TextureEnv::Decal: return GL_DECAL;
+    case TextureEnv::Add: return GL_ADD;
+    case TextureEnv::Blend: return GL_BLEND;
+    }
+    return GL_MODULATE;
+}
+
+// The object's texture as a GL texture object holding every level tessera
+// built (so that both sample the same mips), its sampler state and env.
+// Returns the name (0: no texture) for the caller to delete after the draw.
+GLuint setup_texture(const Object& obj) {
+    if (!obj.texture) {
+        gl.Disable(GL_TEXTURE_2D);
+        return 0;
+    }
+    const scene::TextureDesc& t = *obj.texture;
+    const Texture& tex = *t.image;
+    GLuint name = 0;
+    gl.GenTextures(1, &name);
+    gl.BindTexture(GL_TEXTURE_2D, name);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int l = 0; l < tex.level_count(); ++l)
+        gl.TexImage2D(GL_TEXTURE_2D, l, GL_RGBA8, tex.level_width(l), tex.level_height(l), 0, GL_RGBA,
+                      GL_UNSIGNED_BYTE, tex.level_texels(l));
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, gl_filter(t.min_filter));
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, gl_filter(t.mag_filter));
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(t.wrap_s));
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(t.wrap_t));
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, gl_env(t.env));
+    gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, glm::value_ptr(t.env_color));
+    gl.Enable(GL_TEXTURE_2D);
+    check_gl("setting up the texture");
+    return name;
+}
+
 // The keys of issue 6 that fixed-function GL replays directly.
 void setup_object_extras(const Object& obj) {
-    if (obj.texture) throw OracleError("OSMesa oracle: textured objects are not supported");
     gl.PointSize(obj.point_size);
     gl.LineWidth(obj.line_width);
     if (obj.alpha_test) {
@@ -94,6 +147,12 @@ void draw_mesh(const tessera::scene::MeshData& m, const std::vector<glm::vec4>& 
     } else {
         gl.DisableClientState(GL_COLOR_ARRAY);
     }
+    if (!m.texcoords.empty()) {
+        gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+        gl.TexCoordPointer(2, GL_FLOAT, 0, m.texcoords.data());
+    } else {
+        gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
     const GLenum mode = gl_primitive(m.primitive);
     if (m.indices.empty())
         gl.DrawArrays(mode, 0, static_cast<GLsizei>(m.positions.size()));
@@ -102,6 +161,7 @@ void draw_mesh(const tessera::scene::MeshData& m, const std::vector<glm::vec4>& 
     gl.DisableClientState(GL_VERTEX_ARRAY);
     gl.DisableClientState(GL_NORMAL_ARRAY);
     gl.DisableClientState(GL_COLOR_ARRAY);
+    gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
     check_gl("drawing a mesh");
 }
 
@@ -118,6 +178,16 @@ std::vector<std::uint8_t> render_with_osmesa(const Scene& scene, const OsmesaOpt
 
     // Read by Mesa once, when the first context creates the gallium screen.
     setenv("GALLIUM_DRIVER", options.driver.c_str(), 1);
+    // Exact texture filtering (float weights) instead of llvmpipe's default
+    // 8-bit weights for RGBA8 textures (pipeline spec: no 8-bit weights).
+    // Read once per process too, when gallivm initializes.
+    const char* perf = std::getenv("GALLIVM_PERF");
+    std::string perf_flags = perf ? perf : "";
+    if (perf_flags.find("no_aos_sampling") == std::string::npos) {
+        if (!perf_flags.empty()) perf_flags += ",";
+        perf_flags += "no_aos_sampling";
+        setenv("GALLIVM_PERF", perf_flags.c_str(), 1);
+    }
     if (options.threads >= 0) setenv("LP_NUM_THREADS", std::to_string(options.threads).c_str(), 1);
 
     const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
@@ -159,7 +229,9 @@ std::vector<std::uint8_t> render_with_osmesa(const Scene& scene, const OsmesaOpt
         for (const Object& obj : scene.objects) {
             setup_object_state(obj);
             setup_object_extras(obj);
+            const GLuint texture = setup_texture(obj);
             draw_mesh(obj.mesh, positions_for_gl(obj, scene));
+            if (texture) gl.DeleteTextures(1, &texture);
         }
         gl.Finish();
 
