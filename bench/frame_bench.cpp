@@ -11,8 +11,14 @@
 //                                   state and with DeviceOptions::generic_kernels,
 //                                   alternating (counters specialized_ms,
 //                                   generic_ms: medians; speedup)
-// The label of a specialization benchmark is FrameStats::draw_kernels of the
-// first draw, specialized | generic: the variants that actually ran.
+//   knobs/<scene>/<knob>/threads:N  frames with the default DeviceOptions and
+//                                   with one speed knob set (interpolation,
+//                                   fast_rsqrt, fast_pow, subpixel_bits),
+//                                   alternating (counters default_ms, knob_ms:
+//                                   medians; speedup)
+// The label of a specialization (knob) benchmark is FrameStats::draw_kernels
+// of the first draw, specialized | generic (default | knob): the variants
+// that actually ran.
 #include "bench_common.h"
 
 #include <benchmark/benchmark.h>
@@ -123,6 +129,38 @@ void BM_Specialization(benchmark::State& state, const std::string& name) {
         state.SetLabel(stats_s.draw_kernels.front() + " | " + stats_g.draw_kernels.front());
 }
 
+// One iteration = one frame with the default options, then one with the
+// knob set, alternating like BM_Specialization.
+void BM_Knob(benchmark::State& state, const std::string& name, void (*set_knob)(DeviceOptions&)) {
+    const scene::Scene* s = load_or_skip(state, name);
+    if (!s) return;
+    const Frame frame = s->make_frame();
+    DeviceOptions o;
+    o.threads = static_cast<int>(state.range(0));
+    Device plain(o);
+    set_knob(o);
+    Device knob(o);
+    Framebuffer fb_p(s->width, s->height), fb_k(s->width, s->height);
+    FrameStats stats_p, stats_k;
+    plain.submit(frame, fb_p, &stats_p).wait();  // warm-up
+    knob.submit(frame, fb_k, &stats_k).wait();
+    std::vector<double> ms_p, ms_k;
+    auto timed = [](Device& d, const Frame& f, Framebuffer& fb) {
+        const auto t0 = std::chrono::steady_clock::now();
+        d.submit(f, fb).wait();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    for (auto _ : state) {
+        ms_p.push_back(timed(plain, frame, fb_p));
+        ms_k.push_back(timed(knob, frame, fb_k));
+    }
+    state.counters["default_ms"] = median(ms_p);
+    state.counters["knob_ms"] = median(ms_k);
+    state.counters["speedup"] = median(ms_p) / median(ms_k);
+    if (!stats_p.draw_kernels.empty() && !stats_k.draw_kernels.empty())
+        state.SetLabel(stats_p.draw_kernels.front() + " | " + stats_k.draw_kernels.front());
+}
+
 void register_all() {
     std::vector<std::string> scenes = {"default.json", "spotlights.json", "bunny.json"};
     for (const std::string& s : bench::standard_scenes()) scenes.push_back(s);
@@ -145,6 +183,31 @@ void register_all() {
         ->Iterations(5)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    struct KnobCase {
+        const char* scene;
+        const char* knob;
+        void (*set)(DeviceOptions&);
+    };
+    const KnobCase knobs[] = {
+        {"bench_fill_bound.json", "affine", [](DeviceOptions& o) { o.interpolation = Interpolation::Affine; }},
+        {"spotlights.json", "rsqrt_newton", [](DeviceOptions& o) { o.fast_rsqrt = FastRsqrt::NewtonStep; }},
+        {"spotlights.json", "rsqrt_raw", [](DeviceOptions& o) { o.fast_rsqrt = FastRsqrt::Raw; }},
+        {"spotlights.json", "pow_fast", [](DeviceOptions& o) { o.fast_pow = true; }},
+        {"bench_vertex_bound.json", "rsqrt_raw+pow_fast",
+         [](DeviceOptions& o) {
+             o.fast_rsqrt = FastRsqrt::Raw;
+             o.fast_pow = true;
+         }},
+        {"bench_real_mesh.json", "subpixel_4", [](DeviceOptions& o) { o.subpixel_bits = 4; }},
+    };
+    for (const KnobCase& k : knobs)
+        benchmark::RegisterBenchmark((std::string("knobs/") + k.scene + "/" + k.knob).c_str(), BM_Knob,
+                                     std::string(k.scene), k.set)
+            ->Arg(1)
+            ->ArgName("threads")
+            ->Iterations(9)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
 }
 
 }  // namespace
