@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace tessera::gles1 {
@@ -41,6 +42,7 @@ Context::Context(Device& device, Framebuffer& target) : device_(device), target_
     for (int i = 0; i < kMaxLights; ++i) lights_[i].light = lights[i];
     pending_ = std::make_unique<PendingFrame>();
     pending_->frame.clear = false;
+    scissor_ = Scissor{false, 0, 0, target.width(), target.height()};  // GL: the window's size
 }
 
 Context::~Context() {
@@ -171,6 +173,9 @@ void Context::set_capability(GLenum cap, bool on) {
             break;
         case GL_DITHER: break;  // no dithering: output is exact (pipeline.md 6)
         case GL_TEXTURE_2D: texture_2d_ = on; break;
+        case GL_FOG: fog_.enabled = on; break;
+        case GL_ALPHA_TEST: alpha_test_.enabled = on; break;
+        case GL_SCISSOR_TEST: scissor_.enabled = on; break;
         default: set_error(GL_INVALID_ENUM);
     }
 }
@@ -187,6 +192,9 @@ GLboolean Context::is_enabled(GLenum cap) {
         case GL_RESCALE_NORMAL: return rescale_;
         case GL_COLOR_MATERIAL: return color_material_;
         case GL_DITHER: return GL_FALSE;
+        case GL_FOG: return fog_.enabled;
+        case GL_ALPHA_TEST: return alpha_test_.enabled;
+        case GL_SCISSOR_TEST: return scissor_.enabled;
         case GL_VERTEX_ARRAY: return vertex_array_.enabled;
         case GL_NORMAL_ARRAY: return normal_array_.enabled;
         case GL_COLOR_ARRAY: return color_array_.enabled;
@@ -231,11 +239,41 @@ void Context::clear(GLbitfield mask) {
     if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x400 /* stencil: no stencil buffer */))
         return set_error(GL_INVALID_VALUE);
     if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))) return;
+    const bool whole = scissor_.x <= 0 && scissor_.y <= 0 &&
+                       std::int64_t(scissor_.x) + scissor_.width >= target_.width() &&
+                       std::int64_t(scissor_.y) + scissor_.height >= target_.height();
+    if (scissor_.enabled && !whole) return scissored_clear(mask);
     if (!pending_->frame.draws.empty()) submit_pending();
     Frame& f = pending_->frame;
     f.clear = true;
     f.clear_color = clear_color_;
     f.clear_depth = clear_depth_;
+}
+
+// GL clears only the scissor box: a quad over the framebuffer at the clear
+// depth, drawn in the box. The engine has no color mask: a depth-only clear
+// adds (0, 0, 0, 0) to the color (saturating add: unchanged), a color-only
+// clear does not write depth.
+void Context::scissored_clear(GLbitfield mask) {
+    auto storage = std::make_unique<DrawStorage>();
+    const float z = 2.0f * clear_depth_ - 1.0f;  // window depth (z + 1) / 2: the clear depth
+    storage->positions = {{-1, -1, z, 1}, {1, -1, z, 1}, {1, 1, z, 1}, {-1, 1, z, 1}};
+    storage->indices = {0, 1, 2, 0, 2, 3};
+    Draw d;
+    d.mesh.positions = storage->positions.data();
+    d.mesh.vertex_count = storage->positions.size();
+    d.mesh.indices = storage->indices.data();
+    d.mesh.index_count = storage->indices.size();
+    d.state.lighting = false;
+    const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0;
+    d.state.color = color ? clear_color_ : glm::vec4(0.0f);
+    d.state.blend = color ? BlendMode::None : BlendMode::Add;
+    d.state.depth_test = true;
+    d.state.depth_func = CompareFunc::Always;
+    d.state.depth_write = (mask & GL_DEPTH_BUFFER_BIT) != 0;
+    d.state.scissor = scissor_;
+    pending_->frame.draws.push_back(d);
+    pending_->storage.push_back(std::move(storage));
 }
 
 void Context::color(const glm::vec4& c) {
@@ -311,6 +349,51 @@ bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& o
     return true;
 }
 
+void Context::fog(GLenum pname, const GLfloat* p, int count) {
+    switch (pname) {
+        case GL_FOG_MODE: {
+            const float m = p[0];
+            if (m == float(GL_LINEAR)) fog_.mode = FogMode::Linear;
+            else if (m == float(GL_EXP)) fog_.mode = FogMode::Exp;
+            else if (m == float(GL_EXP2)) fog_.mode = FogMode::Exp2;
+            else set_error(GL_INVALID_ENUM);
+            return;
+        }
+        case GL_FOG_DENSITY:
+            if (!(p[0] >= 0.0f) || !std::isfinite(p[0])) return set_error(GL_INVALID_VALUE);
+            fog_.density = p[0];
+            return;
+        case GL_FOG_START:
+        case GL_FOG_END:
+            // GL leaves infinities undefined; the engine needs finite values.
+            if (!std::isfinite(p[0])) return set_error(GL_INVALID_VALUE);
+            (pname == GL_FOG_START ? fog_.start : fog_.end) = p[0];
+            return;
+        case GL_FOG_COLOR:
+            if (count == 1) return set_error(GL_INVALID_ENUM);  // glFogf takes scalars only
+            for (int k = 0; k < 4; ++k)
+                if (std::isnan(p[k])) return set_error(GL_INVALID_VALUE);
+            fog_.color = glm::clamp(vec4_of(p), 0.0f, 1.0f);
+            return;
+        default: return set_error(GL_INVALID_ENUM);
+    }
+}
+
+void Context::alpha_func(GLenum func, GLfloat ref) {
+    CompareFunc f;
+    if (!compare_func(func, f)) return set_error(GL_INVALID_ENUM);
+    alpha_test_.func = f;
+    alpha_test_.ref = std::isnan(ref) ? 0.0f : std::clamp(ref, 0.0f, 1.0f);  // GL clamps ref to [0, 1]
+}
+
+void Context::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+    if (w < 0 || h < 0) return set_error(GL_INVALID_VALUE);
+    scissor_.x = x;
+    scissor_.y = y;
+    scissor_.width = w;
+    scissor_.height = h;
+}
+
 DrawState Context::current_state() const {
     DrawState s;
     s.model = modelview_.back();  // view stays identity: V * M == M exactly
@@ -342,6 +425,9 @@ DrawState Context::current_state() const {
     s.depth_func = depth_func_;
     s.depth_write = depth_write_;
     s.blend = blend_ ? blend_mode_ : BlendMode::None;
+    s.fog = fog_;
+    s.alpha_test = alpha_test_;
+    s.scissor = scissor_;
     return s;
 }
 

@@ -42,6 +42,11 @@ public:
     void depth_func(GLenum func);
     void depth_mask(bool flag) { depth_write_ = flag; }
     void blend_func(GLenum src, GLenum dst);
+    // pname GL_FOG_*; count 1 (glFogf) or 4 (glFogfv). For glFogx the mode
+    // arrives as the enum converted to float (exact).
+    void fog(GLenum pname, const GLfloat* params, int count);
+    void alpha_func(GLenum func, GLfloat ref);
+    void scissor(GLint x, GLint y, GLsizei w, GLsizei h);
     void clear_color(const glm::vec4& c) { clear_color_ = glm::clamp(c, 0.0f, 1.0f); }
     void clear_depth(float d) { clear_depth_ = glm::clamp(d, 0.0f, 1.0f); }
     void clear(GLbitfield mask);
@@ -104,6 +109,7 @@ private:
     bool copy_vertices(std::size_t first, std::size_t count, DrawStorage& out);
     DrawState current_state() const;
     void submit_pending();
+    void scissored_clear(GLbitfield mask);
     void reclaim(bool wait_all);
 
     Device& device_;
@@ -125,6 +131,9 @@ private:
     ShadeModel shade_model_ = ShadeModel::Smooth;
     CompareFunc depth_func_ = CompareFunc::Less;
     bool depth_write_ = true;
+    Fog fog_{};              // fog_.enabled is GL_FOG
+    AlphaTest alpha_test_{};  // alpha_test_.enabled is GL_ALPHA_TEST
+    Scissor scissor_{};       // scissor_.enabled is GL_SCISSOR_TEST; box set in the constructor
     BlendMode blend_mode_ = BlendMode::None;  // what glBlendFunc chose; applies when GL_BLEND is on
     glm::vec4 clear_color_{0.0f};
     float clear_depth_ = 1.0f;

@@ -107,6 +107,17 @@ tessera::Frame Scene::make_frame() const {
             unit.env = o.texture->env;
             unit.env_color = o.texture->env_color;
         }
+        if (o.fog) {
+            draw.state.fog.enabled = true;
+            draw.state.fog.mode = o.fog->mode;
+            draw.state.fog.color = o.fog->color;
+            draw.state.fog.density = o.fog->density;
+            draw.state.fog.start = o.fog->start;
+            draw.state.fog.end = o.fog->end;
+        }
+        if (o.alpha_test) draw.state.alpha_test = tessera::AlphaTest{true, o.alpha_test->func, o.alpha_test->ref};
+        if (o.scissor)
+            draw.state.scissor = tessera::Scissor{true, o.scissor->x, o.scissor->y, o.scissor->z, o.scissor->w};
         frame.draws.push_back(draw);
     }
     return frame;

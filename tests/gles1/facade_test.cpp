@@ -121,6 +121,30 @@ void draw_with_gl(const Scene& scene) {
             s.blend == tessera::BlendMode::Alpha ? glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
                                                  : glBlendFunc(GL_ONE, GL_ONE);
         }
+        if (o.fog) {
+            glEnable(GL_FOG);
+            glFogf(GL_FOG_MODE, GLfloat(o.fog->mode == tessera::FogMode::Linear ? GL_LINEAR
+                                        : o.fog->mode == tessera::FogMode::Exp  ? GL_EXP
+                                                                                : GL_EXP2));
+            glFogfv(GL_FOG_COLOR, glm::value_ptr(o.fog->color));
+            glFogf(GL_FOG_DENSITY, o.fog->density);
+            glFogf(GL_FOG_START, o.fog->start);
+            glFogf(GL_FOG_END, o.fog->end);
+        } else {
+            glDisable(GL_FOG);
+        }
+        if (o.alpha_test) {
+            glEnable(GL_ALPHA_TEST);
+            glAlphaFunc(gl_compare(o.alpha_test->func), o.alpha_test->ref);
+        } else {
+            glDisable(GL_ALPHA_TEST);
+        }
+        if (o.scissor) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(o.scissor->x, o.scissor->y, o.scissor->z, o.scissor->w);
+        } else {
+            glDisable(GL_SCISSOR_TEST);
+        }
         const auto& m = o.mesh;
         glVertexPointer(4, GL_FLOAT, 0, m.positions.data());
         m.normals.empty() ? glDisableClientState(GL_NORMAL_ARRAY) : glEnableClientState(GL_NORMAL_ARRAY);

@@ -1,6 +1,8 @@
 # End-to-end tests: the public API, determinism, the frame dumper.
 tessera_test(tessera_device_test SOURCES device_test.cpp LIBS tessera_engine LABELS threads)
 tessera_test(tessera_determinism_test SOURCES determinism_test.cpp LIBS tessera_scene LABELS threads)
+tessera_test(tessera_fog_test SOURCES fog_test.cpp LIBS tessera_engine)
+tessera_test(tessera_alpha_scissor_test SOURCES alpha_scissor_test.cpp LIBS tessera_engine LABELS threads)
 if(TARGET tessera-dump)
   tessera_test(tessera_dump_cli_test SOURCES dump_cli_test.cpp LIBS tessera_scene)
   target_compile_definitions(tessera_dump_cli_test PRIVATE TESSERA_DUMP_EXE="$<TARGET_FILE:tessera-dump>")

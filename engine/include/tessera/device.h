@@ -96,7 +96,7 @@ struct FrameStats {
     std::uint64_t triangles_rejected = 0; ///< entirely outside a plane (part of triangles_clipped)
     std::uint64_t triangles_drawn = 0;    ///< set up and binned
     std::uint64_t pixels_shaded = 0;      ///< fragments that passed coverage and depth
-    std::uint64_t draws_rejected = 0;     ///< whole draws skipped: bounding box outside the frustum
+    std::uint64_t draws_rejected = 0;     ///< whole draws skipped: bounding box outside the frustum or the scissor
     /// One line per draw, in order: the kernel variants it ran (vertex and
     /// raster), or why it was skipped. Filled only when stats are requested.
     std::vector<std::string> draw_kernels;

@@ -53,6 +53,8 @@ typedef unsigned short GLushort;
 typedef unsigned int GLuint;
 typedef float GLfloat;
 typedef float GLclampf;
+typedef int GLfixed;   ///< 16.16 fixed point
+typedef int GLclampx;  ///< 16.16 fixed point, clamped to [0, 1]
 
 #define GL_NO_ERROR 0
 #define GL_INVALID_ENUM 0x0500
@@ -163,6 +165,16 @@ typedef float GLclampf;
 #define GL_DECAL 0x2101
 #define GL_ADD 0x0104
 #define GL_REPLACE 0x1E01
+#define GL_FOG 0x0B60
+#define GL_FOG_DENSITY 0x0B62
+#define GL_FOG_START 0x0B63
+#define GL_FOG_END 0x0B64
+#define GL_FOG_MODE 0x0B65
+#define GL_FOG_COLOR 0x0B66
+#define GL_EXP 0x0800
+#define GL_EXP2 0x0801
+#define GL_ALPHA_TEST 0x0BC0
+#define GL_SCISSOR_TEST 0x0C11
 
 namespace tessera::gles1 {
 
@@ -209,6 +221,20 @@ TESSERA_API void glClipPlanef(GLenum plane, const GLfloat* equation);
 TESSERA_API void glDepthFunc(GLenum func);
 TESSERA_API void glDepthMask(GLboolean flag);
 TESSERA_API void glBlendFunc(GLenum sfactor, GLenum dfactor);
+/// GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2), GL_FOG_DENSITY (>= 0),
+/// GL_FOG_START, GL_FOG_END; the v forms also GL_FOG_COLOR (clamped to
+/// [0, 1]). Non-finite values set GL_INVALID_VALUE. The x forms take 16.16
+/// fixed point (GL_FOG_MODE: the enum itself).
+TESSERA_API void glFogf(GLenum pname, GLfloat param);
+TESSERA_API void glFogfv(GLenum pname, const GLfloat* params);
+TESSERA_API void glFogx(GLenum pname, GLfixed param);
+TESSERA_API void glFogxv(GLenum pname, const GLfixed* params);
+/// ref is clamped to [0, 1]; alpha and ref compare as stored 8-bit values.
+TESSERA_API void glAlphaFunc(GLenum func, GLclampf ref);
+TESSERA_API void glAlphaFuncx(GLenum func, GLclampx ref);
+/// Window pixels, origin at the bottom left; the initial box is the whole
+/// framebuffer. glClear honours an enabled scissor.
+TESSERA_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 TESSERA_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
 TESSERA_API void glClearDepthf(GLclampf depth);
 TESSERA_API void glClear(GLbitfield mask);

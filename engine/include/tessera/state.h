@@ -56,6 +56,43 @@ enum class ShadeModel : std::uint8_t { Smooth, Flat };
 enum class NormalizeMode : std::uint8_t { None, Rescale, Normalize };
 enum class CompareFunc : std::uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
 enum class BlendMode : std::uint8_t { None, Alpha, Add };
+enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };
+
+/// Fog (applied after texturing, before the alpha test and blending). With
+/// z = |z_e| of the fragment (z_e / w_e per vertex for homogeneous eye
+/// positions, as lighting uses P / w, interpolated perspective-correctly,
+/// then the absolute value: exact also on triangles clipped at the eye
+/// plane), the fog factor is
+/// f = (end - z) / (end - start) (Linear), exp(-density z) (Exp) or
+/// exp(-(density z)^2) (Exp2), clamped to [0, 1], and the fragment color
+/// becomes f * color + (1 - f) * fog color; alpha is untouched.
+/// Linear fog with start == end is a step: f = 1 for z < end, else 0.
+struct Fog {
+    bool enabled = false;
+    FogMode mode = FogMode::Exp;                ///< GL_EXP is OpenGL's default
+    glm::vec4 color{0.0f, 0.0f, 0.0f, 0.0f};    ///< clamped to [0, 1]
+    float density = 1.0f;                       ///< finite, >= 0
+    float start = 0.0f, end = 1.0f;             ///< finite
+};
+
+/// Alpha test (before blending): a fragment is kept iff `alpha func ref`
+/// holds, alpha and ref both compared as the 8-bit values they would be
+/// stored as (round(clamp(x, 0, 1) * 255), ties to even). A discarded
+/// fragment writes neither color nor depth.
+struct AlphaTest {
+    bool enabled = false;
+    CompareFunc func = CompareFunc::Always;
+    float ref = 0.0f;  ///< in [0, 1]
+};
+
+/// Scissor: only pixels whose centers lie in [x, x + width) x [y, y + height)
+/// (window pixels, origin at the bottom left as in OpenGL) are drawn. The
+/// rectangle may extend beyond the framebuffer; width and height must be
+/// >= 0 (0: nothing is drawn).
+struct Scissor {
+    bool enabled = false;
+    int x = 0, y = 0, width = 0, height = 0;
+};
 
 /// Everything a draw needs besides its mesh.
 struct DrawState {
@@ -89,6 +126,9 @@ struct DrawState {
     /// Texturing (texture.h): on when texture_unit.texture is set; the mesh
     /// then needs texcoords.
     TextureUnit texture_unit{};
+    Fog fog{};
+    AlphaTest alpha_test{};
+    Scissor scissor{};
 };
 
 }  // namespace tessera

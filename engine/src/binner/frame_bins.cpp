@@ -96,15 +96,20 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     ch.unsorted.clear();
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
+    const std::size_t nv = std::size_t(verts.varyings.count);
     for (std::size_t t = tri_begin; t < tri_end; ++t) {
         // Set up in place (no copy of the records): room for a whole fan.
         if (ch.records.size() < ch.record_count + kMaxTrianglesPerPrimitive)
             ch.records.resize(std::max(ch.records.size() * 2, ch.record_count + kMaxTrianglesPerPrimitive));
+        if (ch.varying_planes.size() < ch.records.size() * nv) ch.varying_planes.resize(ch.records.size() * nv);
         TriangleRecord* out = ch.records.data() + ch.record_count;
-        const int n = setup_primitive(ctx, t, out, stats);
+        AttributePlane* out_varyings = nv ? ch.varying_planes.data() + ch.record_count * nv : nullptr;
+        const int n = setup_primitive(ctx, t, out, stats, out_varyings);
         int kept = 0;  // pieces that stay TriangleRecords, moved down over the block ones
         for (int i = 0; i < n; ++i) {
-            if (out[i].flags & kTriangleBlockMask) {
+            // Draws with varyings keep TriangleRecords (their side array is
+            // indexed like the records), so no piece moves.
+            if (nv == 0 && (out[i].flags & kTriangleBlockMask)) {
                 // One 8x8 block, so one tile (blocks never straddle tiles).
                 const BlockRecord b = make_block_record(out[i]);
                 const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));

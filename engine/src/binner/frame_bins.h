@@ -15,6 +15,9 @@
 //                                6 planes of 32)
 // + B * sizeof(BlockRecord)    (96 bytes: coverage mask 8, block 4, 4 unused,
 //                                depth bounds 8, 6 float planes of 12)
+// + N * V * 32 bytes           (draws with V varyings only: their planes, a
+//                                side array beside the records; such draws
+//                                keep TriangleRecords for one-block triangles)
 // + E * 8 bytes                (one uint64 bin entry: tile << 32 | record)
 // + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
 // A one-block triangle (most of a dense mesh's) takes 104 bytes, a bigger

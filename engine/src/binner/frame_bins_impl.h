@@ -29,6 +29,10 @@ struct BinChunk {
     // One-block triangles in their compact form (entries name them with
     // kBlockRecordIndex, raster_kernels.h).
     std::vector<BlockRecord> blocks;
+    // Side array of the draw's varyings (shaded_vertices.h): the planes of
+    // records[i] are varying_planes[i * n .. (i + 1) * n), n =
+    // draw->varyings.count; grows like records, unused without varyings.
+    std::vector<AttributePlane> varying_planes;
     // (tile << 32) | record index; grouped by tile after setup by a stable
     // counting sort, so the records of one tile stay in submission order.
     std::vector<std::uint64_t> entries;

@@ -6,6 +6,7 @@
 #include "setup/draw_reject.h"
 #include "setup/draw_setup.h"
 #include "setup/window_vertices.h"
+#include "vertex/varyings.h"
 #include "vertex/vertex_kernels.h"
 
 #include <oneapi/tbb/blocked_range.h>
@@ -58,6 +59,8 @@ void allocate_outputs(Arena& arena, const DrawState& state, std::size_t vertex_c
     v.window_x = arena.allocate_array<std::int32_t>(n);
     v.window_y = arena.allocate_array<std::int32_t>(n);
     v.window_z = alloc_floats(arena, n);
+    v.varyings = varying_layout_of(state);
+    for (int i = 0; i < v.varyings.count; ++i) v.varying[i] = alloc_floats(arena, n);
 }
 
 DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
@@ -76,6 +79,11 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.depth_func = s.depth_func;
     d.depth_write = s.depth_write;
     d.blend = s.blend;
+    d.varyings = varying_layout_of(s);
+    d.fog = s.fog;
+    d.fog.color = glm::clamp(s.fog.color, 0.0f, 1.0f);
+    d.alpha_test = s.alpha_test;
+    d.scissor = s.scissor;
     return d;
 }
 
@@ -124,7 +132,8 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         w->setup.affine = knobs_.interpolation == Interpolation::Affine;
         w->setup.subpixel_bits = knobs_.subpixel_bits;
         w->triangles = triangle_count(w->setup.primitives);
-        w->rejected = draw_outside_view(draw);
+        const bool outside_view = draw_outside_view(draw);
+        w->rejected = outside_view || draw_outside_scissor(draw, target.width(), target.height());
         if (w->rejected) {
             // The same counts as if every triangle had been rejected by its outcodes.
             ++stats.draws_rejected;
@@ -132,7 +141,9 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
             stats.triangles_clipped += w->triangles;
             stats.triangles_rejected += w->triangles;
             w->triangles = 0;
-            if (kernel_names) stats.draw_kernels.emplace_back("rejected: bounding box outside the frustum");
+            if (kernel_names)
+                stats.draw_kernels.emplace_back(outside_view ? "rejected: bounding box outside the frustum"
+                                                             : "rejected: bounding box outside the scissor");
             continue;
         }
         w->uniforms = make_vertex_uniforms(draw.state);

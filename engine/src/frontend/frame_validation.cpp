@@ -64,6 +64,26 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
             fail(i, "state.texture_unit.mag_filter must be Nearest or Linear");
         if (!std::isfinite(tu.env_color.r + tu.env_color.g + tu.env_color.b + tu.env_color.a))
             fail(i, "state.texture_unit.env_color must be finite");
+        if (s.fog.enabled) {
+            if (!(s.fog.density >= 0.0f) || !std::isfinite(s.fog.density))
+                fail(i, "state.fog.density must be a finite number >= 0");
+            if (!std::isfinite(s.fog.start) || !std::isfinite(s.fog.end))
+                fail(i, "state.fog.start and state.fog.end must be finite");
+            if (!std::isfinite(s.fog.color.r + s.fog.color.g + s.fog.color.b + s.fog.color.a))
+                fail(i, "state.fog.color must be finite");
+            if (unsigned(s.fog.mode) > unsigned(FogMode::Exp2)) fail(i, "state.fog.mode is not a FogMode");
+        }
+        if (s.alpha_test.enabled) {
+            if (!(s.alpha_test.ref >= 0.0f && s.alpha_test.ref <= 1.0f))
+                fail(i, "state.alpha_test.ref must be in [0, 1]");
+            if (unsigned(s.alpha_test.func) > unsigned(CompareFunc::Always))
+                fail(i, "state.alpha_test.func is not a CompareFunc");
+        }
+        if (s.scissor.enabled) {
+            if (s.scissor.width < 0) fail(i, "state.scissor.width must be >= 0 (is " + std::to_string(s.scissor.width) + ")");
+            if (s.scissor.height < 0)
+                fail(i, "state.scissor.height must be >= 0 (is " + std::to_string(s.scissor.height) + ")");
+        }
         for (const Material* mat : {&s.front_material, &s.back_material})
             if (!(mat->shininess >= 0.0f) || !std::isfinite(mat->shininess))
                 fail(i, "state material shininess must be a finite number >= 0");

@@ -39,6 +39,10 @@ struct Lanes {
     static F fload(const float* p) { return _mm256_loadu_ps(p); }
     static void fstore(float* p, F v) { _mm256_storeu_ps(p, v); }
     static F fselect(I m, F a, F b) { return _mm256_blendv_ps(b, a, _mm256_castsi256_ps(m)); }
+    static F fmin(F a, F b) { return _mm256_min_ps(a, b); }
+    static F fmax(F a, F b) { return _mm256_max_ps(a, b); }
+    static F bits_to_float(I a) { return _mm256_castsi256_ps(a); }
+    static F fabs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
 
     static I isplat(std::int32_t v) { return _mm256_set1_epi32(v); }
     static I iota_times(std::int32_t step) {
@@ -96,6 +100,10 @@ struct Lanes {
     static F fload(const float* p) { return _mm_loadu_ps(p); }
     static void fstore(float* p, F v) { _mm_storeu_ps(p, v); }
     static F fselect(I m, F a, F b) { return _mm_blendv_ps(b, a, _mm_castsi128_ps(m)); }
+    static F fmin(F a, F b) { return _mm_min_ps(a, b); }
+    static F fmax(F a, F b) { return _mm_max_ps(a, b); }
+    static F bits_to_float(I a) { return _mm_castsi128_ps(a); }
+    static F fabs(F a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
 
     static I isplat(std::int32_t v) { return _mm_set1_epi32(v); }
     static I iota_times(std::int32_t step) {
@@ -157,6 +165,15 @@ struct Lanes {
     static F fload(const float* p) { return *p; }
     static void fstore(float* p, F v) { *p = v; }
     static F fselect(I m, F a, F b) { return m ? a : b; }
+    // As SSE's min/max: the second operand when either is NaN.
+    static F fmin(F a, F b) { return a < b ? a : b; }
+    static F fmax(F a, F b) { return a > b ? a : b; }
+    static F fabs(F a) { return std::fabs(a); }
+    static F bits_to_float(I a) {
+        F f;
+        std::memcpy(&f, &a, sizeof f);
+        return f;
+    }
 
     static I isplat(std::int32_t v) { return v; }
     static I iota_times(std::int32_t) { return 0; }

@@ -1,9 +1,13 @@
 // Per-pixel work of the tile kernels (pipeline.md 6): depth test, perspective-
-// correct color, blending and the RGBA8 store of one row of an 8x8 block.
+// correct color, the per-pixel stages (each in its own header: fog, alpha
+// test), blending and the RGBA8 store of one row of an 8x8 block.
 // Include ONLY from *.isa.cpp files (it uses TESSERA_ISA_NS's Lanes).
 #pragma once
 
+#include "raster/pixel_alpha_test.h"
+#include "raster/pixel_fog.h"
 #include "raster/pixel_lanes.h"
+#include "raster/pixel_varyings.h"
 #include "raster/raster_kernels.h"
 #include "setup/raster_limits.h"
 
@@ -44,6 +48,19 @@ struct State {
             return true;
         else return ps.depth_write;
     }
+    static bool fog(const PixelState& ps) {
+        if constexpr (V.generic) return ps.fog.enabled;
+        else return V.fog;
+    }
+    static bool alpha_test(const PixelState& ps) {
+        if constexpr (V.generic) return ps.alpha_test.enabled;
+        else return V.alpha_test;
+    }
+    // The draw has varyings (compile-time false for kernels of no stage that reads them).
+    static bool varyings(const PixelState& ps) {
+        if constexpr (V.generic) return ps.varying_count > 0;
+        else return V.fog;
+    }
 };
 
 // (v + fdy * r) + fdx * c of plane k of a block (BlockPlanes): the in-block
@@ -65,8 +82,9 @@ inline Lanes::I mul8(Lanes::I x, Lanes::I y) {
 // inlined into the block loop, so what is the same for every row (the
 // block's planes, a flat color's bytes) is computed once per block.
 template <KernelVariant V>
-[[gnu::always_inline]] inline std::uint64_t shade_row(const BlockPlanes& bp, const PixelState& ps, std::uint32_t* color, float* depth, int r,
-                        unsigned bits) {
+[[gnu::always_inline]] inline std::uint64_t shade_row(const BlockPlanes& bp, const BlockVaryings& bvary,
+                                                     const PixelState& ps, std::uint32_t* color, float* depth, int r,
+                                                     unsigned bits) {
     using L = Lanes;
     using S = State<V>;
     std::uint64_t written = 0;
@@ -77,19 +95,24 @@ template <KernelVariant V>
         const int o = g * L::N;
         const L::F fc = L::add(L::fsplat(float(o)), L::iota());
         L::I live = L::from_bits(lane_bits);
+        L::F z = L::fsplat(0.0f), stored_z = L::fsplat(0.0f);
         if (S::depth_test(ps)) {
             // pipeline.md 6: z_w linear in window space; clamped to the depth range.
-            L::F z = plane_at(bp, BlockPlanes::kZ, fr, fc);
-            z = L::clamp01(z);
-            const L::F d = L::fload(depth + o);
-            live = L::iand(live, L::compare(S::depth_func(ps), z, d));
+            z = L::clamp01(plane_at(bp, BlockPlanes::kZ, fr, fc));
+            stored_z = L::fload(depth + o);
+            live = L::iand(live, L::compare(S::depth_func(ps), z, stored_z));
             if (!L::sign_bits(live)) continue;
-            if (S::depth_write(ps)) L::fstore(depth + o, L::fselect(live, z, d));
+            // With the alpha test, depth is written after it.
+            if (S::depth_write(ps) && !S::alpha_test(ps)) L::fstore(depth + o, L::fselect(live, z, stored_z));
         }
+        // Perspective-correct: (a q) / q with q = w_min / w linear in window
+        // space (affine: setup made q = 1, divided only for varyings: exact).
+        L::F inv_q = L::fsplat(1.0f);
+        if ((S::smooth(ps) && S::perspective(ps)) || S::varyings(ps))
+            inv_q = L::div(L::fsplat(1.0f), plane_at(bp, BlockPlanes::kQ, fr, fc));
+        [[maybe_unused]] const PixelVaryings pv{bvary, fr, fc, inv_q};
         L::F c[4];
         if (S::smooth(ps) && S::perspective(ps)) {
-            // Perspective-correct: (c q) / q with q = w_min / w linear in window space.
-            const L::F inv_q = L::div(L::fsplat(1.0f), plane_at(bp, BlockPlanes::kQ, fr, fc));
             for (int k = 0; k < 4; ++k)
                 c[k] = L::clamp01(L::mul(plane_at(bp, BlockPlanes::kColor + k, fr, fc), inv_q));
         } else if (S::smooth(ps)) {
@@ -99,12 +122,19 @@ template <KernelVariant V>
         } else {
             for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bp.v[BlockPlanes::kColor + k]));
         }
-        const L::I dst = L::iload(color + o);
-        const L::I byte_mask = L::isplat(255);
-        const L::F scale = L::fsplat(255.0f);
+        // The per-pixel stages, in OpenGL's order: texturing, fog, alpha test.
+        if (S::fog(ps)) apply_fog(ps.fog, L::fabs(pv.at(ps.fog.slot)), c);
         L::I channel[4];
         // clamp(c, 0, 1) * 255 rounded to nearest even (pipeline.md 6).
+        const L::F scale = L::fsplat(255.0f);
         for (int k = 0; k < 4; ++k) channel[k] = L::round_to_int(L::mul(c[k], scale));
+        if (S::alpha_test(ps)) {
+            live = L::iand(live, alpha_test_pass(ps.alpha_test, channel[3]));
+            if (S::depth_test(ps) && S::depth_write(ps)) L::fstore(depth + o, L::fselect(live, z, stored_z));
+            if (!L::sign_bits(live)) continue;
+        }
+        const L::I dst = L::iload(color + o);
+        const L::I byte_mask = L::isplat(255);
         const BlendMode blend = S::blend(ps);
         if (blend != BlendMode::None) {
             const L::I d[4] = {L::iand(dst, byte_mask), L::iand(L::shr<8>(dst), byte_mask),

@@ -1,5 +1,7 @@
 #include "raster/raster_kernels.h"
 
+#include "framebuffer/pixel_formats.h"
+
 namespace tessera::detail {
 
 PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
@@ -10,6 +12,21 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
     ps.depth_write = d.depth_write;
     ps.depth_func = d.depth_func;
     ps.blend = d.blend;
+    ps.varying_count = d.varyings.count;
+    if (d.fog.enabled) {
+        ps.fog.enabled = true;
+        ps.fog.mode = d.fog.mode;
+        for (int k = 0; k < 4; ++k) ps.fog.color[k] = d.fog.color[k];
+        ps.fog.density = d.fog.density;
+        ps.fog.start = d.fog.start;
+        ps.fog.end = d.fog.end;
+        ps.fog.slot = d.varyings.slot[kVaryingFogDepth];
+    }
+    if (d.alpha_test.enabled) {
+        ps.alpha_test.enabled = true;
+        ps.alpha_test.func = d.alpha_test.func;
+        ps.alpha_test.ref = float_to_unorm8(d.alpha_test.ref);
+    }
     return ps;
 }
 
@@ -22,7 +39,10 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
     v.smooth = ps.smooth;
     v.perspective = ps.smooth && ps.perspective;
     v.blend = ps.blend;
-    if (!ps.depth_test) v.depth = DepthVariant::Off;
+    v.fog = ps.fog.enabled;
+    v.alpha_test = ps.alpha_test.enabled;
+    if (v.fog || v.alpha_test) v.depth = DepthVariant::Runtime;
+    else if (!ps.depth_test) v.depth = DepthVariant::Off;
     else if (ps.depth_write && ps.depth_func == CompareFunc::Less) v.depth = DepthVariant::LessWrite;
     else if (ps.depth_write && ps.depth_func == CompareFunc::LEqual) v.depth = DepthVariant::LEqualWrite;
     else v.depth = DepthVariant::Runtime;
@@ -44,6 +64,14 @@ std::string raster_kernel_name(const PixelState& ps, bool generic) {
         case BlendMode::Alpha: s += "/blend_alpha"; break;
         case BlendMode::Add: s += "/blend_add"; break;
     }
+    if (v.fog) {
+        switch (ps.fog.mode) {
+            case FogMode::Linear: s += "/fog_linear"; break;
+            case FogMode::Exp: s += "/fog_exp"; break;
+            case FogMode::Exp2: s += "/fog_exp2"; break;
+        }
+    }
+    if (v.alpha_test) s += "/alpha_test";
     return s;
 }
 

@@ -23,6 +23,22 @@
 
 namespace tessera::detail {
 
+// Fog of a draw's fragments (raster/pixel_fog.h).
+struct PixelFog {
+    bool enabled = false;
+    FogMode mode = FogMode::Exp;
+    float color[4] = {0, 0, 0, 0};  // clamped to [0, 1]
+    float density = 1.0f, start = 0.0f, end = 1.0f;
+    int slot = -1;  // varying slot of kVaryingFogDepth
+};
+
+// Alpha test (raster/pixel_alpha_test.h): the 8-bit alpha `func` ref.
+struct PixelAlphaTest {
+    bool enabled = false;
+    CompareFunc func = CompareFunc::Always;
+    int ref = 0;  // 0..255, as float_to_unorm8 stores it
+};
+
 // What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
@@ -31,12 +47,19 @@ struct PixelState {
     bool depth_write = true;
     CompareFunc depth_func = CompareFunc::Less;
     BlendMode blend = BlendMode::None;
+    int varying_count = 0;  // varying planes per record (DrawSetup::varyings)
+    PixelFog fog;
+    PixelAlphaTest alpha_test;
 };
 
 PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
 
 // The state a kernel is compiled for (its template argument). The depth
 // variants cover the common cases; others read func and mask at run time.
+// Per-pixel stages (fog, alpha test) are compiled in only when on; to keep
+// the number of kernels down, kernels with any of them read the depth state
+// at run time (DepthVariant::Runtime), and the fog mode is a run-time
+// switch per row.
 // `generic` reads everything from PixelState at run time
 // (DeviceOptions::generic_kernels).
 enum class DepthVariant : std::uint8_t { Off, LessWrite, LEqualWrite, Runtime };
@@ -46,10 +69,13 @@ struct KernelVariant {
     bool perspective = true;  // smooth only
     BlendMode blend = BlendMode::None;
     DepthVariant depth = DepthVariant::LessWrite;
+    bool fog = false;
+    bool alpha_test = false;
 };
 
 KernelVariant kernel_variant(const PixelState& ps, bool generic);
-// "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat), or "raster=generic".
+// "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat), with
+// "/fog_linear" (or _exp, _exp2) and "/alpha_test" when on, or "raster=generic".
 std::string raster_kernel_name(const PixelState& ps, bool generic);
 
 // The pixels of one tile: [x0, x1) x [y0, y1), rows bottom first.

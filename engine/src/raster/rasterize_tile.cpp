@@ -70,7 +70,7 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
             ps = pixel_state_of(*chunk.draw, tt.depth != nullptr);
             draw = select_draw_triangles(level, ps, generic_kernels);
         }
-        const ChunkRecords records{chunk.records.data(), chunk.blocks.data()};
+        const ChunkRecords records{chunk.records.data(), chunk.blocks.data(), chunk.varying_planes.data()};
         written += draw(records, chunk.entries.data() + run.begin, run.end - run.begin, ps, tt);
     }
     stats.pixels_shaded += written;

@@ -87,8 +87,8 @@ std::uint64_t coverage_32(const TriangleRecord& t, unsigned edges, const std::in
 }
 
 template <KernelVariant V>
-std::uint64_t shade_block(const BlockPlanes& bp, const PixelState& ps, const TileTarget& tt, int bx, int by,
-                          std::uint64_t mask) {
+std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
+                          const TileTarget& tt, int bx, int by, std::uint64_t mask) {
     using S = State<V>;
     const bool depth_test = S::depth_test(ps);
     std::uint64_t written = 0;
@@ -100,7 +100,7 @@ std::uint64_t shade_block(const BlockPlanes& bp, const PixelState& ps, const Til
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
         float* depth = depth_test ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<V>(bp, ps, color, depth, r, bits);
+            written += shade_row<V>(bp, bvary, ps, color, depth, r, bits);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -112,7 +112,7 @@ std::uint64_t shade_block(const BlockPlanes& bp, const PixelState& ps, const Til
             color_copy[i] = color[i];
             if (depth_test) depth_copy[i] = depth[i];
         }
-        written += shade_row<V>(bp, ps, color_copy, depth_copy, r, bits);
+        written += shade_row<V>(bp, bvary, ps, color_copy, depth_copy, r, bits);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
             if (depth_test) depth[i] = depth_copy[i];
@@ -133,13 +133,13 @@ inline bool constant_color(const BlockPlanes& b) {
 
 // shade_block, through the flat variant of V where that gives the same bytes.
 template <KernelVariant V>
-std::uint64_t shade_block_any(const BlockPlanes& bp, const PixelState& ps, const TileTarget& tt, int bx, int by,
-                              std::uint64_t mask) {
+std::uint64_t shade_block_any(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
+                              const TileTarget& tt, int bx, int by, std::uint64_t mask) {
     if constexpr (!V.generic && V.smooth) {
-        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth};
-        if (constant_color(bp)) return shade_block<kFlat>(bp, ps, tt, bx, by, mask);
+        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth, V.fog, V.alpha_test};
+        if (constant_color(bp)) return shade_block<kFlat>(bp, bvary, ps, tt, bx, by, mask);
     }
-    return shade_block<V>(bp, ps, tt, bx, by, mask);
+    return shade_block<V>(bp, bvary, ps, tt, bx, by, mask);
 }
 
 // Hierarchical depth (TileTarget::block_zmax): true if no pixel of the block
@@ -173,13 +173,15 @@ std::uint64_t draw_block_record(const BlockRecord& b, const PixelState& ps, cons
                       ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
                       : nullptr;
     if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
-    const std::uint64_t n = shade_block_any<V>(b.planes, ps, tt, bx, by, b.mask);
+    static constexpr BlockVaryings kNone{};  // draws with varyings make no BlockRecords
+    const std::uint64_t n = shade_block_any<V>(b.planes, kNone, ps, tt, bx, by, b.mask);
     if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, b.z_hi, *zmax);
     return n;
 }
 
 template <KernelVariant V>
-std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const TileTarget& tt) {
+std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, const PixelState& ps,
+                            const TileTarget& tt) {
     using S = State<V>;
     const int x0 = t.x0 > tt.x0 ? t.x0 : tt.x0, x1 = t.x1 < tt.x1 ? t.x1 : tt.x1;
     const int y0 = t.y0 > tt.y0 ? t.y0 : tt.y0, y1 = t.y1 < tt.y1 ? t.y1 : tt.y1;
@@ -229,6 +231,9 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
                 if (straddling) mask &= small ? coverage_32(t, straddling, e0) : coverage_64(t, straddling, e0);
                 if (mask) {
                     const BlockPlanes bp = block_planes(t, bx, by);
+                    BlockVaryings bvary;
+                    if (S::varyings(ps))
+                        bvary = block_varyings(vp, ps.varying_count, double(bx) - t.origin_x, double(by) - t.origin_y);
                     float* zmax = zmax_grid ? zmax_grid + ((by - tt.y0) >> 3) * tt.block_zmax_stride +
                                                   ((bx - tt.x0) >> 3)
                                             : nullptr;
@@ -242,7 +247,7 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
                             continue;
                         }
                     }
-                    const std::uint64_t n = shade_block_any<V>(bp, ps, tt, bx, by, mask);
+                    const std::uint64_t n = shade_block_any<V>(bp, bvary, ps, tt, bx, by, mask);
                     written += n;
                     if (zmax) update_zmax(depth_func, S::depth_write(ps), n == 64, zb.hi, *zmax);
                 }
@@ -257,23 +262,40 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const PixelState& ps, const
 template <KernelVariant V>
 std::uint64_t draw_triangles(const ChunkRecords& records, const std::uint64_t* entries, std::size_t count,
                              const PixelState& ps, const TileTarget& tt) {
+    using S = State<V>;
     std::uint64_t written = 0;
     for (std::size_t i = 0; i < count; ++i) {
         const std::uint32_t index = std::uint32_t(entries[i]);
         if (index & kBlockRecordIndex)
             written += draw_block_record<V>(records.blocks[index & ~kBlockRecordIndex], ps, tt);
         else
-            written += draw_triangle<V>(records.triangles[index], ps, tt);
+            written += draw_triangle<V>(records.triangles[index],
+                                        S::varyings(ps) ? records.varying_planes + std::size_t(index) *
+                                                                                  std::size_t(ps.varying_count)
+                                                        : nullptr,
+                                        ps, tt);
     }
     return written;
 }
 
+// The per-pixel stages (fog, alpha test): only with run-time depth state.
 template <bool Smooth, bool Perspective, BlendMode Blend>
-DrawTrianglesFn select_depth(DepthVariant d) {
+DrawTrianglesFn select_stages(const KernelVariant& v) {
+    constexpr auto variant = [](bool fog, bool alpha_test) {
+        return KernelVariant{false, Smooth, Perspective, Blend, DepthVariant::Runtime, fog, alpha_test};
+    };
+    if (v.fog && v.alpha_test) return &draw_triangles<variant(true, true)>;
+    if (v.fog) return &draw_triangles<variant(true, false)>;
+    return &draw_triangles<variant(false, true)>;
+}
+
+template <bool Smooth, bool Perspective, BlendMode Blend>
+DrawTrianglesFn select_depth(const KernelVariant& v) {
+    if (v.fog || v.alpha_test) return select_stages<Smooth, Perspective, Blend>(v);
     constexpr auto variant = [](DepthVariant depth) {
         return KernelVariant{false, Smooth, Perspective, Blend, depth};
     };
-    switch (d) {
+    switch (v.depth) {
         case DepthVariant::Off: return &draw_triangles<variant(DepthVariant::Off)>;
         case DepthVariant::LessWrite: return &draw_triangles<variant(DepthVariant::LessWrite)>;
         case DepthVariant::LEqualWrite: return &draw_triangles<variant(DepthVariant::LEqualWrite)>;
@@ -285,11 +307,11 @@ DrawTrianglesFn select_depth(DepthVariant d) {
 template <bool Smooth, bool Perspective>
 DrawTrianglesFn select_blend(const KernelVariant& v) {
     switch (v.blend) {
-        case BlendMode::Alpha: return select_depth<Smooth, Perspective, BlendMode::Alpha>(v.depth);
-        case BlendMode::Add: return select_depth<Smooth, Perspective, BlendMode::Add>(v.depth);
+        case BlendMode::Alpha: return select_depth<Smooth, Perspective, BlendMode::Alpha>(v);
+        case BlendMode::Add: return select_depth<Smooth, Perspective, BlendMode::Add>(v);
         case BlendMode::None: break;
     }
-    return select_depth<Smooth, Perspective, BlendMode::None>(v.depth);
+    return select_depth<Smooth, Perspective, BlendMode::None>(v);
 }
 
 }  // namespace

@@ -57,7 +57,8 @@ int clip_polygon(ClipVertex* poly, int n, std::uint32_t planes, const ClipSpace&
                 const double db = inside_i ? dist[j] : dist[i];
                 const double t = da / (da - db);
                 ClipVertex& r = out[m++];
-                for (int k = 0; k < ClipVertex::kFloats; ++k)
+                const int floats = ClipVertex::kVary + cs.varyings;
+                for (int k = 0; k < floats; ++k)
                     r.v[k] = float(double(a.v[k]) + t * (double(b.v[k]) - double(a.v[k])));
             }
         }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "setup/raster_limits.h"
+#include "vertex/shaded_vertices.h"
 
 #include <tessera/state.h>
 
@@ -42,16 +43,19 @@ inline constexpr std::uint32_t kFrustumXYMask =
 static_assert(kClipTop < 32);
 
 // A vertex during clipping: every attribute that is interpolated linearly in
-// clip space when an edge is cut.
+// clip space when an edge is cut. Varying slot s (shaded_vertices.h) is
+// v[kVary + s]; only [0, kVary + ClipSpace::varyings) is interpolated.
 struct ClipVertex {
     static constexpr int kPos = 0, kFront = 4, kBack = 8, kDist = 12;
-    static constexpr int kFloats = kDist + kMaxClipPlanes;
+    static constexpr int kVary = kDist + kMaxClipPlanes;
+    static constexpr int kFloats = kVary + kMaxVaryings;
     float v[kFloats];
 };
 
 struct ClipSpace {
     float guard_x = 1.0f, guard_y = 1.0f;  // g: guard-band planes are |x| <= g * w
     int user_planes = 0;                   // ClipVertex::kDist + [0, user_planes) are valid
+    int varyings = 0;                      // ClipVertex::kVary + [0, varyings) are valid
 };
 
 // Signed distance of v to a plane: >= 0 is inside (in double, see clip.cpp).

@@ -2,6 +2,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -14,7 +15,49 @@ namespace {
 // the vertex stage (2^-24 per operation).
 constexpr double kMargin = 1e-4;
 
+// Bounding box of the positions; false if one is not finite.
+bool position_bounds(const Mesh& m, glm::dvec4& lo, glm::dvec4& hi) {
+    lo = hi = glm::dvec4(m.positions[0]);
+    for (std::size_t i = 0; i < m.vertex_count; ++i) {
+        const glm::dvec4 p(m.positions[i]);
+        for (int k = 0; k < 4; ++k)
+            if (!std::isfinite(p[k])) return false;
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return true;
+}
+
 }  // namespace
+
+bool draw_outside_scissor(const Draw& draw, int width, int height) {
+    const Scissor& s = draw.state.scissor;
+    if (!s.enabled) return false;
+    // Pixel centers i + 0.5 with x <= i < x + width, inside the framebuffer.
+    const double x0 = std::max(double(s.x), 0.0), x1 = std::min(double(s.x) + s.width, double(width));
+    const double y0 = std::max(double(s.y), 0.0), y1 = std::min(double(s.y) + s.height, double(height));
+    if (x0 >= x1 || y0 >= y1) return true;
+    const Mesh& m = draw.mesh;
+    glm::dvec4 lo, hi;
+    if (m.vertex_count == 0 || !m.positions || !position_bounds(m, lo, hi)) return false;
+    const glm::dmat4 mvp = glm::dmat4(draw.state.projection) * glm::dmat4(draw.state.view) * glm::dmat4(draw.state.model);
+    double wx_lo = INFINITY, wx_hi = -INFINITY, wy_lo = INFINITY, wy_hi = -INFINITY;
+    for (int c = 0; c < 16; ++c) {
+        const glm::dvec4 p((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z,
+                           (c & 8) ? hi.w : lo.w);
+        const glm::dvec4 clip = mvp * p;
+        const double scale = std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z) + std::abs(clip.w);
+        if (!(clip.w > kMargin * scale)) return false;  // the box reaches w <= 0: no window-space bound
+        // x / w of every point of the mesh is a weighted average of the corners' x / w.
+        const double wx = (clip.x / clip.w + 1.0) * 0.5 * width, wy = (clip.y / clip.w + 1.0) * 0.5 * height;
+        wx_lo = std::min(wx_lo, wx);
+        wx_hi = std::max(wx_hi, wx);
+        wy_lo = std::min(wy_lo, wy);
+        wy_hi = std::max(wy_hi, wy);
+    }
+    // A pixel of margin covers float rounding and snapping by far.
+    return wx_hi < x0 + 0.5 - 1.0 || wx_lo > x1 - 0.5 + 1.0 || wy_hi < y0 + 0.5 - 1.0 || wy_lo > y1 - 0.5 + 1.0;
+}
 
 bool draw_outside_view(const Draw& draw) {
     const Mesh& m = draw.mesh;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "setup/assembly.h"
+#include "vertex/shaded_vertices.h"
 
 #include <tessera/state.h>
 
@@ -30,6 +31,10 @@ struct DrawSetup {
     // correct attributes; the snap grid (raster_limits.h).
     bool affine = false;
     int subpixel_bits = 8;
+    VaryingLayout varyings;  // the draw's varyings (ShadedVertices::varyings)
+    Fog fog;                 // color already clamped to [0, 1]
+    AlphaTest alpha_test;
+    Scissor scissor;         // validated: width, height >= 0
 };
 
 }  // namespace tessera::detail

@@ -3,6 +3,7 @@
 #include "setup/assembly.h"
 #include "setup/window_vertices.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tessera::detail {
@@ -36,6 +37,9 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     const WindowParams wp = make_window_params(draw.clip_plane_count, width, height, draw.subpixel_bits);
     ctx.viewport = wp.viewport;
     ctx.clip_space = wp.clip_space;
+    ctx.clip_space.varyings = verts.varyings.count;
+    if (draw.scissor.enabled)
+        apply_scissor(ctx.viewport, draw.scissor.x, draw.scissor.y, draw.scissor.width, draw.scissor.height);
     ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;
     ctx.smooth = draw.shade_model == ShadeModel::Smooth;
     ctx.affine = draw.affine;
@@ -48,7 +52,7 @@ namespace {
 // window positions (window_vertices.h): the same records, counts and order
 // of decisions as the clip path of setup_primitive gives with n = 3.
 int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, TriangleRecord* out,
-                    FrameStats& stats) {
+                    FrameStats& stats, AttributePlane* out_varyings) {
     const DrawSetup& draw = *ctx.draw;
     const ShadedVertices& sv = *ctx.verts;
     WindowVertex tri[3];
@@ -74,12 +78,20 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
     } else {
         for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
     }
-    return setup_triangle(tri, area2, colors, rgba[2], ctx.smooth, ctx.viewport, out[0]) ? 1 : 0;
+    const int nv = ctx.clip_space.varyings;
+    float vary[3][kMaxVaryings];
+    const float* varyings[3] = {vary[0], vary[1], vary[2]};
+    for (int s = 0; s < nv; ++s)
+        for (int i = 0; i < 3; ++i) vary[i][s] = sv.varying[s][idx[i]];
+    return setup_triangle(tri, area2, colors, rgba[2], ctx.smooth, ctx.viewport, out[0], varyings, nv, out_varyings)
+               ? 1
+               : 0;
 }
 
 }  // namespace
 
-int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats) {
+int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
+                    AttributePlane* out_varyings) {
     const DrawSetup& draw = *ctx.draw;
     const ShadedVertices& sv = *ctx.verts;
     const std::array<std::uint32_t, 3> idx = triangle_vertices(draw.primitives, t);
@@ -95,7 +107,7 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
             ++stats.triangles_rejected;
             return 0;
         }
-        if ((code_or & kRealClipMask) == 0) return setup_unclipped(ctx, idx, out, stats);
+        if ((code_or & kRealClipMask) == 0) return setup_unclipped(ctx, idx, out, stats, out_varyings);
     }
 
     ClipVertex poly[kMaxClipVertices];
@@ -103,7 +115,7 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
     for (int i = 0; i < 3; ++i) {
         ClipVertex& c = poly[i];
         const std::size_t k = idx[i];
-        for (float& f : c.v) f = 0.0f;
+        std::fill(c.v, c.v + ClipVertex::kVary, 0.0f);
         for (int j = 0; j < 4; ++j) c.v[ClipVertex::kPos + j] = sv.clip[j][k];
         if (!is_finite4(c.v + ClipVertex::kPos)) {  // pipeline.md 3: dropped and counted
             ++stats.triangles_dropped;
@@ -113,6 +125,7 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
         if (ctx.two_sided)
             for (int j = 0; j < 4; ++j) c.v[ClipVertex::kBack + j] = sv.back[j][k];
         for (int p = 0; p < ctx.clip_space.user_planes; ++p) c.v[ClipVertex::kDist + p] = sv.clip_dist[p][k];
+        for (int s = 0; s < ctx.clip_space.varyings; ++s) c.v[ClipVertex::kVary + s] = sv.varying[s][k];
         const std::uint32_t code = clip_outcode(c, ctx.clip_space);
         code_and &= code;
         code_or |= code;
@@ -168,8 +181,11 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
         const bool back_colors = ctx.two_sided && !front;
         const int base = back_colors ? ClipVertex::kBack : ClipVertex::kFront;
         const float* colors[3] = {poly[0].v + base, poly[i].v + base, poly[i + 1].v + base};
+        const int nv = ctx.clip_space.varyings;
+        const float* varyings[3] = {poly[0].v + ClipVertex::kVary, poly[i].v + ClipVertex::kVary,
+                                    poly[i + 1].v + ClipVertex::kVary};
         if (setup_triangle(tri, area2, colors, back_colors ? flat_back : flat_front, ctx.smooth, ctx.viewport,
-                           out[records]))
+                           out[records], varyings, nv, nv ? out_varyings + records * nv : nullptr))
             ++records;
     }
     if (any_kept)

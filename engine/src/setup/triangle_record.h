@@ -45,6 +45,10 @@ struct TriangleRecord {
     AttributePlane q;               // w_min / w (perspective: color = (color*q) / q)
     AttributePlane color[4];        // color * q per channel; flat: v0 = color, gradients 0
 };
+// Varyings (vertex/shaded_vertices.h: fog depth, texture coordinates, ...)
+// are NOT in the record: a draw with n varyings keeps n AttributePlanes of
+// value * q per record in a side array (BinChunk::varying_planes), so draws
+// without them keep this size. q is then a real plane even for flat shading.
 static_assert(sizeof(TriangleRecord) == 288, "frame_bins.h documents the memory per triangle");
 
 // The float form of a record's planes inside one 8x8 block, as the kernels
@@ -71,9 +75,13 @@ static_assert(sizeof(BlockRecord) == 96, "frame_bins.h documents the memory per 
 
 // The records of one bin chunk. A bin entry's low 32 bits name one: with
 // kBlockRecordIndex set, blocks[index & ~kBlockRecordIndex], else triangles[index].
+// varying_planes: the side array of the draw's varyings (planes of
+// triangles[i] at i * n, n = the draw's varying count; draws with varyings
+// have no BlockRecords).
 struct ChunkRecords {
     const TriangleRecord* triangles = nullptr;
     const BlockRecord* blocks = nullptr;
+    const AttributePlane* varying_planes = nullptr;
 };
 inline constexpr std::uint32_t kBlockRecordIndex = 1u << 31;
 

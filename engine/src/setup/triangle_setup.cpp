@@ -17,7 +17,17 @@ Viewport make_viewport(int width, int height, int subpixel_bits) {
     vp.height = height;
     vp.half_width = float(width) * 0.5f;
     vp.half_height = float(height) * 0.5f;
+    vp.x1 = width;
+    vp.y1 = height;
     return vp;
+}
+
+void apply_scissor(Viewport& vp, int x, int y, int width, int height) {
+    // In 64 bits: x + width may exceed INT_MAX.
+    vp.x0 = int(std::clamp<std::int64_t>(x, vp.x0, vp.x1));
+    vp.y0 = int(std::clamp<std::int64_t>(y, vp.y0, vp.y1));
+    vp.x1 = int(std::clamp<std::int64_t>(std::int64_t(x) + width, vp.x0, vp.x1));
+    vp.y1 = int(std::clamp<std::int64_t>(std::int64_t(y) + height, vp.y0, vp.y1));
 }
 
 namespace {
@@ -93,22 +103,27 @@ EdgeFunction make_edge(std::int32_t px, std::int32_t py, std::int32_t qx, std::i
 }
 
 bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float* const colors_in[3],
-                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out) {
+                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out,
+                    const float* const varyings_in[3], int varying_count, AttributePlane* varying_out) {
     WindowVertex v[3] = {v_in[0], v_in[1], v_in[2]};
     const float* colors[3] = {colors_in[0], colors_in[1], colors_in[2]};
+    const float* varyings[3] = {nullptr, nullptr, nullptr};
+    if (varying_count > 0)
+        for (int i = 0; i < 3; ++i) varyings[i] = varyings_in[i];
     if (area2 < 0) {  // make it counterclockwise: coverage does not depend on the winding
         std::swap(v[1], v[2]);
         std::swap(colors[1], colors[2]);
+        std::swap(varyings[1], varyings[2]);
         area2 = -area2;
     }
 
     // Pixels (i, j) with min <= 256 i <= max: ceil and floor by arithmetic shifts.
     const std::int32_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
     const std::int32_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
-    out.x0 = std::max((min_x + kSubpixelOne - 1) >> kSubpixelBits, 0);
-    out.y0 = std::max((min_y + kSubpixelOne - 1) >> kSubpixelBits, 0);
-    out.x1 = std::min((max_x >> kSubpixelBits) + 1, vp.width);
-    out.y1 = std::min((max_y >> kSubpixelBits) + 1, vp.height);
+    out.x0 = std::max((min_x + kSubpixelOne - 1) >> kSubpixelBits, vp.x0);
+    out.y0 = std::max((min_y + kSubpixelOne - 1) >> kSubpixelBits, vp.y0);
+    out.x1 = std::min((max_x >> kSubpixelBits) + 1, vp.x1);
+    out.y1 = std::min((max_y >> kSubpixelBits) + 1, vp.y1);
     if (out.x0 >= out.x1 || out.y0 >= out.y1) return false;
 
     out.flags = 0;
@@ -142,18 +157,26 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
     const double z[3] = {v[0].z, v[1].z, v[2].z};
     out.z = make_plane(px, py, z, inv_area2);
 
-    if (!smooth) {
+    if (!smooth && varying_count == 0) {
         out.q = constant_plane(1.0f);
         for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
         return true;
     }
-    // Perspective-correct colors: interpolate c/w and 1/w linearly in window
-    // space. Both are scaled by w_min so they stay near 1 (no overflow for
-    // tiny w; the scale cancels in the per-pixel division).
+    // Perspective-correct colors and varyings: interpolate a/w and 1/w
+    // linearly in window space. Both are scaled by w_min so they stay near 1
+    // (no overflow for tiny w; the scale cancels in the per-pixel division).
     const double w_min = std::min({double(v[0].w), double(v[1].w), double(v[2].w)});
     double q[3];
     for (int i = 0; i < 3; ++i) q[i] = w_min / double(v[i].w);
     out.q = make_plane(px, py, q, inv_area2);
+    for (int k = 0; k < varying_count; ++k) {
+        const double aq[3] = {varyings[0][k] * q[0], varyings[1][k] * q[1], varyings[2][k] * q[2]};
+        varying_out[k] = make_plane(px, py, aq, inv_area2);
+    }
+    if (!smooth) {
+        for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
+        return true;
+    }
     for (int k = 0; k < 4; ++k) {
         const double cq[3] = {colors[0][k] * q[0], colors[1][k] * q[1], colors[2][k] * q[2]};
         out.color[k] = make_plane(px, py, cq, inv_area2);

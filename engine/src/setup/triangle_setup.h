@@ -14,9 +14,16 @@ struct Viewport {
     int width = 0, height = 0;
     float half_width = 0.0f, half_height = 0.0f;  // width / 2, height / 2 (exact in float)
     int subpixel_bits = kSubpixelBits;            // snap grid: 8, or 4 (DeviceOptions::subpixel_bits)
+    // The pixels a draw may touch: [x0, x1) x [y0, y1), the viewport or its
+    // intersection with the draw's scissor. Triangle boxes are clipped to it,
+    // so the scissor costs nothing per pixel.
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
 Viewport make_viewport(int width, int height, int subpixel_bits = kSubpixelBits);
+// vp's pixel rectangle intersected with the scissor rectangle (x, y, w, h);
+// empty (x0 >= x1 or y0 >= y1) when they do not overlap.
+void apply_scissor(Viewport& vp, int x, int y, int width, int height);
 
 // A vertex after perspective division and snapping.
 struct WindowVertex {
@@ -47,12 +54,17 @@ inline std::int64_t edge_at(const EdgeFunction& e, std::int64_t x, std::int64_t 
 }
 
 // Fills `out` for the triangle v[0..2] (area2 != 0, either winding) with
-// per-vertex colors colors[i][0..3] (smooth) or the constant flat_color.
-// Returns false if no pixel center of the viewport is covered (the bounding
-// box is empty, or it lies in one 8x8 block and no center in it is covered),
-// in which case `out` is not usable.
+// per-vertex colors colors[i][0..3] (smooth) or the constant flat_color,
+// and, when varying_count > 0, varying_out[0 .. varying_count) with the
+// planes of varyings[i][0 .. varying_count) times q (always perspective-
+// correct, also for flat shading). Returns false if no pixel center of the
+// viewport's pixel rectangle is covered (the bounding box is empty, or it
+// lies in one 8x8 block and no center in it is covered), in which case the
+// outputs are not usable.
 bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
-                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out);
+                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out,
+                    const float* const varyings[3] = nullptr, int varying_count = 0,
+                    AttributePlane* varying_out = nullptr);
 
 // The compact form of a kTriangleBlockMask record (triangle_record.h).
 BlockRecord make_block_record(const TriangleRecord& t);

@@ -40,6 +40,19 @@ void put(float* p, V v) {
     else *p = float(v.v);
 }
 
+// Eye-space kinds of varyings: they need eye = V * M * p.
+constexpr std::uint32_t kEyeVaryings = (1u << kVaryingFogDepth) | (1u << kVaryingEyeX) | (1u << kVaryingEyeY) |
+                                       (1u << kVaryingEyeZ);
+
+// The batch's varyings (shaded_vertices.h) at index i. `eye` is valid when
+// the layout has kEyeVaryings kinds. One store per used kind.
+template <class V>
+void write_varyings(const VaryingLayout& l, const Vec4<V>& eye, std::size_t i, ShadedVertices& out) {
+    // Signed: |z_e| is not linear along an edge crossing the eye plane, z_e
+    // is (clipping and interpolation keep it exact); the fog stage takes |.|.
+    if (l.has(kVaryingFogDepth)) put(out.varying[l.slot[kVaryingFogDepth]] + i, eye.z / eye.w);
+}
+
 // V::width consecutive vertices: positions p[4N], normals nrm[3N] (or null:
 // (0,0,1)), colors col[4N] (or null: the current color); outputs at index i.
 template <unsigned F, int MaxLights, class M, class V>
@@ -56,7 +69,9 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
     const bool lit = compiled(F, kFeatureLighting) && u.lighting;
     const int planes = compiled(F, kFeatureClipPlanes) ? u.clip_plane_count : 0;
     Vec4<V> eye{};
-    if ((lit && needs_eye_position(F)) || planes > 0) eye = transform4(floats(u.modelview), obj);
+    const bool eye_varyings = (out.varyings.kinds & kEyeVaryings) != 0;
+    if ((lit && needs_eye_position(F)) || planes > 0 || eye_varyings) eye = transform4(floats(u.modelview), obj);
+    if (out.varyings.count > 0) write_varyings(out.varyings, eye, i, out);
     for (int j = 0; j < planes; ++j) put(out.clip_dist[j] + i, plane_distance(u.eye_clip_planes[j], eye));
 
     Vec4<V> color;

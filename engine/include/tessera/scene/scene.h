@@ -62,7 +62,7 @@ struct TESSERA_API MeshData {
 using tessera::TextureEnv;
 using tessera::TextureFilter;
 using tessera::TextureWrap;
-enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };
+using FogMode = tessera::FogMode;  ///< the engine's (state.h)
 
 struct TextureDesc {
     std::filesystem::path file;  ///< resolved against the scene file's folder
