@@ -130,7 +130,7 @@ void BM_Setup(benchmark::State& state, Soup (*make)()) {
     draw.primitives.primitive = Primitive::Triangles;
     draw.primitives.indices = soup.indices.empty() ? nullptr : soup.indices.data();
     draw.primitives.element_count = soup.indices.empty() ? soup.count() : soup.indices.size();
-    const std::size_t triangles = detail::triangle_count(draw.primitives);
+    const std::size_t triangles = detail::primitive_count(draw.primitives);
     const std::size_t chunks = (triangles + kChunk - 1) / kChunk;
 
     detail::FrameBins bins;

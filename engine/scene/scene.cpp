@@ -63,12 +63,12 @@ Primitive engine_primitive(PrimitiveKind p) {
     case PrimitiveKind::Triangles: return Primitive::Triangles;
     case PrimitiveKind::TriangleStrip: return Primitive::TriangleStrip;
     case PrimitiveKind::TriangleFan: return Primitive::TriangleFan;
-    default: throw SceneError("MeshData::view: points and lines cannot be drawn by the engine yet");
+    case PrimitiveKind::Points: return Primitive::Points;
+    case PrimitiveKind::Lines: return Primitive::Lines;
+    case PrimitiveKind::LineStrip: return Primitive::LineStrip;
+    case PrimitiveKind::LineLoop: return Primitive::LineLoop;
     }
-}
-
-bool is_triangle_primitive(PrimitiveKind p) {
-    return p == PrimitiveKind::Triangles || p == PrimitiveKind::TriangleStrip || p == PrimitiveKind::TriangleFan;
+    return Primitive::Triangles;
 }
 
 }  // namespace
@@ -93,9 +93,6 @@ tessera::Frame Scene::make_frame() const {
     frame.clear = true;
     frame.draws.reserve(objects.size());
     for (const Object& o : objects) {
-        // Points and lines are parsed into the Scene but the engine cannot
-        // draw them yet (issue 6): they are left out of the frame for now.
-        if (!is_triangle_primitive(o.mesh.primitive)) continue;
         tessera::Draw draw{o.mesh.view(), o.state};
         if (o.texture) {
             TextureUnit& unit = draw.state.texture_unit;

@@ -74,8 +74,8 @@ GLuint setup_texture(const Object& obj) {
 
 // The keys of issue 6 that fixed-function GL replays directly.
 void setup_object_extras(const Object& obj) {
-    gl.PointSize(obj.point_size);
-    gl.LineWidth(obj.line_width);
+    gl.PointSize(obj.state.point_size);
+    gl.LineWidth(obj.state.line_width);
     if (obj.alpha_test) {
         gl.Enable(GL_ALPHA_TEST);
         gl.AlphaFunc(gl_compare(obj.alpha_test->func), obj.alpha_test->ref);

@@ -98,12 +98,12 @@ TEST(Determinism, ParallelSetupAndTilesGiveIdenticalBytes) {
         views.push_back(td.verts->view());
         td.setup.two_sided = td.verts->two_sided;
         td.setup.primitives.element_count = td.verts->count;
-        firsts.push_back(bins.add_chunks((detail::triangle_count(td.setup.primitives) + kChunk - 1) / kChunk));
+        firsts.push_back(bins.add_chunks((detail::primitive_count(td.setup.primitives) + kChunk - 1) / kChunk));
     }
     std::vector<FrameStats> stats(2);
     const auto worker = [&](int id) {
         for (std::size_t d = 0; d < scene.draws.size(); ++d) {
-            const std::size_t tris = detail::triangle_count(scene.draws[d].setup.primitives);
+            const std::size_t tris = detail::primitive_count(scene.draws[d].setup.primitives);
             for (std::size_t c = std::size_t(id); c * kChunk < tris; c += 2)
                 bins.setup_chunk(firsts[d] + c, scene.draws[d].setup, views[d], c * kChunk,
                                  std::min(tris, (c + 1) * kChunk), stats[std::size_t(id)]);

@@ -110,7 +110,7 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
         td.setup.clip_plane_count = td.verts->planes;
         td.setup.primitives.indices = td.indices.empty() ? nullptr : td.indices.data();
         td.setup.primitives.element_count = td.indices.empty() ? td.verts->count : td.indices.size();
-        const std::size_t tris = detail::triangle_count(td.setup.primitives);
+        const std::size_t tris = detail::primitive_count(td.setup.primitives);
         const std::size_t chunks = (tris + o.chunk_triangles - 1) / o.chunk_triangles;
         const std::size_t first = bins.add_chunks(chunks);
         for (std::size_t c = 0; c < chunks; ++c)

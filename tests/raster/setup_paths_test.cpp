@@ -136,7 +136,7 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
     FrameStats s_slow, s_fast;
     TriangleRecord r_slow[detail::kMaxTrianglesPerPrimitive], r_fast[detail::kMaxTrianglesPerPrimitive];
     std::size_t records = 0;
-    for (std::size_t t = 0; t < detail::triangle_count(draw.primitives); ++t) {
+    for (std::size_t t = 0; t < detail::primitive_count(draw.primitives); ++t) {
         const int ns = detail::setup_primitive(ctx_slow, t, r_slow, s_slow);
         const int nf = detail::setup_primitive(ctx_fast, t, r_fast, s_fast);
         ASSERT_EQ(ns, nf) << "triangle " << t;

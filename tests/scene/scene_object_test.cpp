@@ -38,8 +38,8 @@ TEST(SceneObject, StateDefaults) {
     EXPECT_EQ(s.depth_func, tessera::CompareFunc::Less);
     EXPECT_TRUE(s.depth_write);
     EXPECT_EQ(s.blend, tessera::BlendMode::None);
-    EXPECT_EQ(o.point_size, 1.0f);
-    EXPECT_EQ(o.line_width, 1.0f);
+    EXPECT_EQ(o.state.point_size, 1.0f);
+    EXPECT_EQ(o.state.line_width, 1.0f);
     EXPECT_FALSE(o.texture);
     EXPECT_FALSE(o.alpha_test);
     EXPECT_FALSE(o.fog);
@@ -144,8 +144,8 @@ const std::string kTexturedTriangle =
 
 TEST(SceneObject, PointSizeAndLineWidth) {
     const Object o = object_with(R"("point_size": 2.5, "line_width": 64)");
-    EXPECT_EQ(o.point_size, 2.5f);
-    EXPECT_EQ(o.line_width, 64.0f);
+    EXPECT_EQ(o.state.point_size, 2.5f);
+    EXPECT_EQ(o.state.line_width, 64.0f);
     EXPECT_OBJECT_ERROR(R"("point_size": 0.5)", "objects[0].point_size: must be a finite number in [1, 64]");
     EXPECT_OBJECT_ERROR(R"("line_width": 65)", "objects[0].line_width: must be a finite number in [1, 64]");
 }
@@ -242,21 +242,25 @@ TEST(SceneObject, AlphaTestFogScissorErrors) {
     EXPECT_OBJECT_ERROR(R"("scissor": [0, 0.5, 1, 10])", "objects[0].scissor[1]: must be an integer in [");
 }
 
-TEST(SceneObject, MakeFrameDrawsTriangleObjectsInOrder) {
+TEST(SceneObject, MakeFrameDrawsEveryObjectInOrder) {
     const std::string points = R"({"inline": {"primitive": "points", "positions": [[0,0,0],[1,1,0]]}})";
-    const Scene s = parse(document(object(kTriangle, R"("color": [1, 0, 0, 1])") + "," + object(points) + "," +
+    const Scene s = parse(document(object(kTriangle, R"("color": [1, 0, 0, 1])") + "," +
+                                       object(points, R"("point_size": 3.5)") + "," +
                                        object(R"({"cube": {}})", R"("color": [0, 1, 0, 1])"),
                                    R"("clear": {"color": [0.25, 0.5, 0.75, 1], "depth": 0.5}, )"));
-    ASSERT_EQ(s.objects.size(), 3u);  // points are kept in the scene
+    ASSERT_EQ(s.objects.size(), 3u);
     EXPECT_EQ(s.objects[1].mesh.primitive, tessera::scene::PrimitiveKind::Points);
     const tessera::Frame f = s.make_frame();
     EXPECT_TRUE(f.clear);
     EXPECT_EQ(f.clear_color, glm::vec4(0.25f, 0.5f, 0.75f, 1));
     EXPECT_EQ(f.clear_depth, 0.5f);
-    ASSERT_EQ(f.draws.size(), 2u);  // ... but not drawn yet
+    ASSERT_EQ(f.draws.size(), 3u);
     EXPECT_EQ(f.draws[0].state.color, glm::vec4(1, 0, 0, 1));
-    EXPECT_EQ(f.draws[1].state.color, glm::vec4(0, 1, 0, 1));
-    const tessera::Mesh& cube = f.draws[1].mesh;
+    EXPECT_EQ(f.draws[1].mesh.primitive, tessera::Primitive::Points);
+    EXPECT_EQ(f.draws[1].mesh.vertex_count, 2u);
+    EXPECT_EQ(f.draws[1].state.point_size, 3.5f);
+    EXPECT_EQ(f.draws[2].state.color, glm::vec4(0, 1, 0, 1));
+    const tessera::Mesh& cube = f.draws[2].mesh;
     EXPECT_EQ(cube.primitive, tessera::Primitive::Triangles);
     EXPECT_EQ(cube.positions, s.objects[2].mesh.positions.data());
     EXPECT_EQ(cube.normals, s.objects[2].mesh.normals.data());
@@ -264,7 +268,7 @@ TEST(SceneObject, MakeFrameDrawsTriangleObjectsInOrder) {
     EXPECT_EQ(cube.vertex_count, 24u);
     EXPECT_EQ(cube.indices, s.objects[2].mesh.indices.data());
     EXPECT_EQ(cube.index_count, 36u);
-    EXPECT_THROW(s.objects[1].mesh.view(), SceneError);
+    EXPECT_EQ(s.objects[1].mesh.view().primitive, tessera::Primitive::Points);
 }
 
 }  // namespace

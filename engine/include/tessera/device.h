@@ -87,7 +87,9 @@ struct Frame {
     std::vector<Draw> draws;
 };
 
-/// Counters of one frame. "Triangles" are the primitives after assembly.
+/// Counters of one frame. "Triangles" are the primitives after assembly: a
+/// point or a line counts as one (point_line_setup.h: a point outside the view
+/// volume is clipped and rejected, a zero-length line culled).
 struct FrameStats {
     std::uint64_t triangles_in = 0;       ///< assembled triangles
     std::uint64_t triangles_dropped = 0;  ///< non-finite position (object or clip space)

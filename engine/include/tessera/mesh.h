@@ -15,7 +15,14 @@
 
 namespace tessera {
 
-enum class Primitive : std::uint8_t { Triangles, TriangleStrip, TriangleFan };
+/// How the vertex (or index) sequence is assembled, as OpenGL does it. An
+/// incomplete trailing primitive is ignored, without an error (as OpenGL's
+/// glDrawArrays does): a Triangles count that is not a multiple of 3, an odd
+/// Lines count, a strip or fan of fewer than 3 or a line strip or loop of
+/// fewer than 2 vertices draws what is complete (the scene format rejects
+/// such meshes instead). Points and lines use DrawState::point_size and
+/// line_width; they are lit with the front material and never culled.
+enum class Primitive : std::uint8_t { Triangles, TriangleStrip, TriangleFan, Points, Lines, LineStrip, LineLoop };
 
 struct Mesh {
     Primitive primitive = Primitive::Triangles;

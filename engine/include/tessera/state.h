@@ -129,6 +129,10 @@ struct DrawState {
     Fog fog{};
     AlphaTest alpha_test{};
     Scissor scissor{};
+
+    /// Points and lines (pipeline.md, scene-format.md): finite, in [1, 64]
+    /// pixels, rounded to whole pixels when drawn.
+    float point_size = 1.0f, line_width = 1.0f;
 };
 
 }  // namespace tessera

@@ -73,7 +73,7 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.cull_face = s.cull_face;
     d.front_face = s.front_face;
     d.shade_model = s.shade_model;
-    d.two_sided = s.lighting && s.light_model.two_sided;
+    d.two_sided = s.lighting && s.light_model.two_sided && is_triangle_primitive(draw.mesh.primitive);
     d.clip_plane_count = s.clip_plane_count;
     d.depth_test = s.depth_test;
     d.depth_func = s.depth_func;
@@ -84,7 +84,16 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.fog.color = glm::clamp(s.fog.color, 0.0f, 1.0f);
     d.alpha_test = s.alpha_test;
     d.scissor = s.scissor;
+    d.point_size = whole_pixels(s.point_size);
+    d.line_width = whole_pixels(s.line_width);
     return d;
+}
+
+// Points and lines are lit with the front material only (no back colors).
+DrawState lit_state(const Draw& draw) {
+    DrawState s = draw.state;
+    if (!is_triangle_primitive(draw.mesh.primitive)) s.light_model.two_sided = false;
+    return s;
 }
 
 void add(FrameStats& into, const FrameStats& s) {
@@ -131,7 +140,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         w->setup = make_draw_setup(draw, static_cast<std::uint32_t>(d));
         w->setup.affine = knobs_.interpolation == Interpolation::Affine;
         w->setup.subpixel_bits = knobs_.subpixel_bits;
-        w->triangles = triangle_count(w->setup.primitives);
+        w->triangles = primitive_count(w->setup.primitives);
         const bool outside_view = draw_outside_view(draw);
         w->rejected = outside_view || draw_outside_scissor(draw, target.width(), target.height());
         if (w->rejected) {
@@ -146,14 +155,14 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
                                                              : "rejected: bounding box outside the scissor");
             continue;
         }
-        w->uniforms = make_vertex_uniforms(draw.state);
+        w->uniforms = make_vertex_uniforms(lit_state(draw));
         w->uniforms.force_generic = generic_kernels_;
         w->window = make_window_params(draw.state.clip_plane_count, target.width(), target.height(),
                                        knobs_.subpixel_bits);
         w->uniforms.fast_rsqrt = knobs_.fast_rsqrt;
         w->uniforms.fast_pow = knobs_.fast_pow;
         w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
-        allocate_outputs(arena_, draw.state, draw.mesh.vertex_count, w->verts);
+        allocate_outputs(arena_, lit_state(draw), draw.mesh.vertex_count, w->verts);
         block_total += vertex_blocks(*w);
         if (kernel_names) {
             const std::string vertex = knobs_.precise_reference

@@ -43,6 +43,12 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
             fail(i, "state.light_count must be in 0.." + std::to_string(kMaxLights));
         if (s.clip_plane_count < 0 || s.clip_plane_count > kMaxClipPlanes)
             fail(i, "state.clip_plane_count must be in 0.." + std::to_string(kMaxClipPlanes));
+        if (static_cast<int>(m.primitive) > static_cast<int>(Primitive::LineLoop))
+            fail(i, "mesh.primitive is not a Primitive value");
+        if (!(s.point_size >= 1.0f && s.point_size <= 64.0f))  // also rejects NaN
+            fail(i, "state.point_size must be a finite number in [1, 64]");
+        if (!(s.line_width >= 1.0f && s.line_width <= 64.0f))
+            fail(i, "state.line_width must be a finite number in [1, 64]");
         if (!finite(s.model) || !finite(s.view) || !finite(s.projection))
             fail(i, "state matrices must be finite");
         for (int l = 0; l < s.light_count; ++l) {

@@ -8,9 +8,15 @@
 
 #include <tessera/state.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace tessera::detail {
+
+// A point size or line width (validated: finite, in [1, 64]) rounded to
+// whole pixels, halves up, as OpenGL rounds non-antialiased sizes.
+inline int whole_pixels(float size) { return std::clamp(int(std::floor(size + 0.5f)), 1, 64); }
 
 struct DrawSetup {
     std::uint32_t draw_index = 0;  // position of the draw in the frame
@@ -35,6 +41,7 @@ struct DrawSetup {
     Fog fog;                 // color already clamped to [0, 1]
     AlphaTest alpha_test;
     Scissor scissor;         // validated: width, height >= 0
+    int point_size = 1, line_width = 1;  // whole pixels (point_line_setup.h)
 };
 
 }  // namespace tessera::detail

@@ -1,6 +1,7 @@
 #include "setup/primitive_setup.h"
 
 #include "setup/assembly.h"
+#include "setup/point_line_setup.h"
 #include "setup/window_vertices.h"
 
 #include <algorithm>
@@ -93,6 +94,7 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings) {
     const DrawSetup& draw = *ctx.draw;
+    if (!is_triangle_primitive(draw.primitives.primitive)) return setup_point_or_line(ctx, t, out, stats, out_varyings);
     const ShadedVertices& sv = *ctx.verts;
     const std::array<std::uint32_t, 3> idx = triangle_vertices(draw.primitives, t);
     if (sv.outcode) {

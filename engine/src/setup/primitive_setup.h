@@ -34,9 +34,10 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
 // A clipped triangle becomes a fan of at most this many triangles.
 inline constexpr int kMaxTrianglesPerPrimitive = kMaxClipVertices - 2;
 
-// Sets up triangle `t` of the draw into out[0 .. returned count), and the
-// varying planes of record r into out_varyings[r * n .. (r + 1) * n),
-// n = draw->varyings.count (out_varyings may be null when n == 0). Adds to
+// Sets up primitive `t` of the draw (points and lines: point_line_setup.h)
+// into out[0 .. returned count), and the varying planes of record r into
+// out_varyings[r * n .. (r + 1) * n), n = draw->varyings.count (out_varyings
+// may be null when n == 0). For a triangle, adds to
 // stats: triangles_dropped, _culled, _clipped, _rejected, _drawn (not
 // triangles_in). A triangle counts as drawn if at least one of its pieces
 // survives culling, even when it covers no pixel center (then no record).

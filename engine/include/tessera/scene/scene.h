@@ -54,7 +54,7 @@ struct TESSERA_API MeshData {
     std::vector<glm::vec2> texcoords;
     std::vector<std::uint32_t> indices;
 
-    /// A view for the engine (triangle primitives only).
+    /// A view for the engine.
     tessera::Mesh view() const;
 };
 
@@ -91,9 +91,8 @@ struct Object {
     /// Complete per-draw state: model/view/projection, materials, the scene's
     /// lights already in eye space, light model, every per-object key.
     DrawState state;
-    /// Keys of the "points, lines, textures, fog" section (issue 6).
-    float point_size = 1.0f;
-    float line_width = 1.0f;
+    /// Keys of the "points, lines, textures, fog" section (issue 6); point_size
+    /// and line_width are in `state`.
     std::optional<TextureDesc> texture;
     std::optional<AlphaTestDesc> alpha_test;
     std::optional<FogDesc> fog;
