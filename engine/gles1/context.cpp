@@ -148,6 +148,26 @@ void Context::light_model(GLenum pname, const GLfloat* p, int count) {
     }
 }
 
+namespace {
+
+// GL ES 1.1: a size <= 0 is GL_INVALID_VALUE; others are clamped to the
+// supported range (tessera's 1 to 64 pixels, the range DrawState accepts).
+bool clamp_size(GLfloat size, float& out) {
+    if (!(size > 0.0f)) return false;
+    out = std::clamp(size, 1.0f, 64.0f);
+    return true;
+}
+
+}  // namespace
+
+void Context::point_size(GLfloat size) {
+    if (!clamp_size(size, point_size_)) set_error(GL_INVALID_VALUE);
+}
+
+void Context::line_width(GLfloat width) {
+    if (!clamp_size(width, line_width_)) set_error(GL_INVALID_VALUE);
+}
+
 void Context::shade_model(GLenum mode) {
     if (mode == GL_FLAT) shade_model_ = ShadeModel::Flat;
     else if (mode == GL_SMOOTH) shade_model_ = ShadeModel::Smooth;
@@ -428,6 +448,8 @@ DrawState Context::current_state() const {
     s.fog = fog_;
     s.alpha_test = alpha_test_;
     s.scissor = scissor_;
+    s.point_size = point_size_;
+    s.line_width = line_width_;
     return s;
 }
 
@@ -437,7 +459,11 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         case GL_TRIANGLES: d.mesh.primitive = Primitive::Triangles; break;
         case GL_TRIANGLE_STRIP: d.mesh.primitive = Primitive::TriangleStrip; break;
         case GL_TRIANGLE_FAN: d.mesh.primitive = Primitive::TriangleFan; break;
-        default: set_error(GL_INVALID_ENUM); return false;  // points and lines: not yet (issue 6)
+        case GL_POINTS: d.mesh.primitive = Primitive::Points; break;
+        case GL_LINES: d.mesh.primitive = Primitive::Lines; break;
+        case GL_LINE_STRIP: d.mesh.primitive = Primitive::LineStrip; break;
+        case GL_LINE_LOOP: d.mesh.primitive = Primitive::LineLoop; break;
+        default: set_error(GL_INVALID_ENUM); return false;
     }
     d.mesh.positions = storage->positions.data();
     d.mesh.vertex_count = storage->positions.size();

@@ -34,6 +34,8 @@ public:
     void material(GLenum face, GLenum pname, const GLfloat* params, int count);
     void light_model(GLenum pname, const GLfloat* params, int count);
     void shade_model(GLenum mode);
+    void point_size(GLfloat size);
+    void line_width(GLfloat width);
     void set_capability(GLenum cap, bool on);
     GLboolean is_enabled(GLenum cap);
     void front_face(GLenum mode);
@@ -134,6 +136,7 @@ private:
     Fog fog_{};              // fog_.enabled is GL_FOG
     AlphaTest alpha_test_{};  // alpha_test_.enabled is GL_ALPHA_TEST
     Scissor scissor_{};       // scissor_.enabled is GL_SCISSOR_TEST; box set in the constructor
+    float point_size_ = 1.0f, line_width_ = 1.0f;  // already clamped to [1, 64]
     BlendMode blend_mode_ = BlendMode::None;  // what glBlendFunc chose; applies when GL_BLEND is on
     glm::vec4 clear_color_{0.0f};
     float clear_depth_ = 1.0f;

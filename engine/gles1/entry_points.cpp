@@ -134,6 +134,8 @@ void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
 void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
     with_context([&](Context& c) { c.color_pointer(size, type, stride, p); });
 }
+void glPointSize(GLfloat size) { with_context([&](Context& c) { c.point_size(size); }); }
+void glLineWidth(GLfloat width) { with_context([&](Context& c) { c.line_width(width); }); }
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     with_context([&](Context& c) { c.draw_arrays(mode, first, count); });
 }

@@ -12,6 +12,19 @@
 
 namespace {
 
+// The loader gives triangle meshes as triangle lists; points and lines keep
+// their primitive.
+GLenum gl_mode(tessera::scene::PrimitiveKind k) {
+    using tessera::scene::PrimitiveKind;
+    switch (k) {
+        case PrimitiveKind::Points: return GL_POINTS;
+        case PrimitiveKind::Lines: return GL_LINES;
+        case PrimitiveKind::LineStrip: return GL_LINE_STRIP;
+        case PrimitiveKind::LineLoop: return GL_LINE_LOOP;
+        default: return GL_TRIANGLES;
+    }
+}
+
 namespace fs = std::filesystem;
 using tessera::scene::Object;
 using tessera::scene::Scene;
@@ -82,7 +95,6 @@ void draw_with_gl(const Scene& scene) {
     glEnableClientState(GL_VERTEX_ARRAY);
     for (const Object& o : scene.objects) {
         const tessera::DrawState& s = o.state;
-        if (o.mesh.primitive != tessera::scene::PrimitiveKind::Triangles) continue;
         glPushMatrix();
         glMultMatrixf(glm::value_ptr(s.model));
         for (int p = 0; p < tessera::kMaxClipPlanes; ++p) {
@@ -145,7 +157,10 @@ void draw_with_gl(const Scene& scene) {
         } else {
             glDisable(GL_SCISSOR_TEST);
         }
+        glPointSize(s.point_size);
+        glLineWidth(s.line_width);
         const auto& m = o.mesh;
+        const GLenum mode = gl_mode(m.primitive);
         glVertexPointer(4, GL_FLOAT, 0, m.positions.data());
         m.normals.empty() ? glDisableClientState(GL_NORMAL_ARRAY) : glEnableClientState(GL_NORMAL_ARRAY);
         glNormalPointer(GL_FLOAT, 0, m.normals.data());
@@ -163,9 +178,9 @@ void draw_with_gl(const Scene& scene) {
             glDisableClientState(GL_TEXTURE_COORD_ARRAY);
         }
         if (m.indices.empty())
-            glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.positions.size()));
+            glDrawArrays(mode, 0, GLsizei(m.positions.size()));
         else
-            glDrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, m.indices.data());
+            glDrawElements(mode, GLsizei(m.indices.size()), GL_UNSIGNED_INT, m.indices.data());
         glPopMatrix();
     }
     glFinish();

@@ -13,6 +13,8 @@
 /// (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE) and (GL_ONE, GL_ZERO);
 /// the viewport must cover the whole framebuffer (other viewports set
 /// GL_INVALID_VALUE). Vertex arrays are read at the draw call, as in GL.
+/// glPointSize and glLineWidth: sizes <= 0 (or NaN) set GL_INVALID_VALUE;
+/// others are clamped to the implementation's range, 1 to 64 pixels.
 ///
 /// Textures (one unit, GL_TEXTURE_2D): glGenTextures, glBindTexture,
 /// glDeleteTextures, glIsTexture, glTexImage2D with GL_UNSIGNED_BYTE texels
@@ -65,6 +67,10 @@ typedef int GLclampx;  ///< 16.16 fixed point, clamped to [0, 1]
 #define GL_OUT_OF_MEMORY 0x0505
 #define GL_FALSE 0
 #define GL_TRUE 1
+#define GL_POINTS 0x0000
+#define GL_LINES 0x0001
+#define GL_LINE_LOOP 0x0002
+#define GL_LINE_STRIP 0x0003
 #define GL_TRIANGLES 0x0004
 #define GL_TRIANGLE_STRIP 0x0005
 #define GL_TRIANGLE_FAN 0x0006
@@ -245,6 +251,8 @@ TESSERA_API void glDisableClientState(GLenum array);
 TESSERA_API void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
 TESSERA_API void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer);
 TESSERA_API void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+TESSERA_API void glPointSize(GLfloat size);
+TESSERA_API void glLineWidth(GLfloat width);
 TESSERA_API void glDrawArrays(GLenum mode, GLint first, GLsizei count);
 TESSERA_API void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
 TESSERA_API void glFlush(void);
