@@ -39,6 +39,19 @@ constexpr double kMinPsnr = 50.0;            // dB
 
 const fs::path kSceneDir = fs::path(TESSERA_TEST_DATA_DIR) / "conformance";
 
+// The PSNR bar of a scene. Scenes drawn mostly with 1-pixel lines take a
+// lower one: where a line passes within 1/256 pixel of the corner between
+// two pixels' diamonds (or a clipped end point lands that close to one), the
+// pixel chosen depends on each renderer's own rounding (llvmpipe snaps the
+// shifted ends of its line quads and clips lines in float at the viewport;
+// tessera keeps the snapped end points and the guard band), and such a pixel
+// is a full-contrast difference. The 0.1% bar on the fraction of differing
+// pixels still holds for them. Measured values are in the README.
+double min_psnr_for(const std::string& scene) {
+    if (scene.rfind("lines_width1_", 0) == 0 || scene.rfind("points_lines_clipped_", 0) == 0) return 38.0;
+    return kMinPsnr;
+}
+
 std::vector<std::string> scene_names() {
     std::vector<std::string> names;
     if (fs::is_directory(kSceneDir))
@@ -132,7 +145,8 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     const std::vector<std::uint8_t> ref = render_with_osmesa(scene, options, &info);
 
     const ImageDiff d = compare_rgba8(ours, ref, w, h);
-    const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= kMinPsnr;
+    const double min_psnr = min_psnr_for(name);
+    const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= min_psnr;
     std::printf("%s (%s): %s; tessera drew %llu of %llu triangles\n", name.c_str(), to_string(simd),
                 d.summary().c_str(),
                 static_cast<unsigned long long>(stats.triangles_drawn),
@@ -155,7 +169,7 @@ TEST_P(Conformance, MatchesLlvmpipe) {
                     name.c_str());
     }
     EXPECT_LE(d.fraction_over_1(), kMaxFractionOver1) << d.summary();
-    EXPECT_GE(d.psnr, kMinPsnr) << d.summary();
+    EXPECT_GE(d.psnr, min_psnr) << d.summary();
     // A scene that draws (almost) nothing proves nothing.
     EXPECT_GE(drawn_fraction(ref, scene), 0.05) << "the reference image is mostly clear color";
 }
