@@ -7,3 +7,4 @@ tessera_test(stiff_lighting_test SOURCES lighting_extremes_test.cpp LIBS tessera
 tessera_test(stiff_mesh_files_test SOURCES mesh_files_test.cpp LIBS tessera_scene)
 tessera_test(stiff_sizes_test SOURCES extreme_sizes_test.cpp LIBS tessera_engine)
 tessera_test(stiff_watertight_test SOURCES watertight_models_test.cpp LIBS tessera_scene)
+tessera_test(stiff_points_lines_test SOURCES points_lines_test.cpp LIBS tessera_engine LABELS threads)
