@@ -2,8 +2,10 @@
 // (front material, no culling, no back colors), incomplete primitives, stats.
 #include <tessera/tessera.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -121,3 +123,96 @@ TEST(PointsLinesApi, IncompletePrimitivesDrawWhatIsComplete) {
 }
 
 }  // namespace
+
+// Fog reaches points and lines through the varyings: the eye depth |z_e| of
+// a point is its own, and along a line it is interpolated perspective-
+// correctly, under smooth and flat shading alike (flat fixes the color, not
+// the fog).
+struct FoggedScene {
+    std::vector<glm::vec4> positions;
+    Draw draw(Primitive p, tessera::FogMode mode) const {
+        Draw d;
+        d.mesh.primitive = p;
+        d.mesh.positions = positions.data();
+        d.mesh.vertex_count = positions.size();
+        d.state.lighting = false;
+        d.state.color = glm::vec4(1.0f);
+        d.state.projection = glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, 0.5f, 10.0f);
+        d.state.fog.enabled = true;
+        d.state.fog.mode = mode;
+        d.state.fog.color = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+        d.state.fog.start = 2.0f;
+        d.state.fog.end = 4.0f;
+        return d;
+    }
+};
+
+TEST(PointsLinesApi, FogAppliesToPointsByTheirEyeDepth) {
+    const FoggedScene s{{{0.0f, 0.0f, -3.0f, 1.0f}}};
+    Draw d = s.draw(Primitive::Points, tessera::FogMode::Exp);
+    d.state.point_size = 4.0f;
+    const Rendered r = render(d);
+    // f = exp(-1 * 3); fog color red: G = B = f, R = 1.
+    const int expected = int(std::lround(std::exp(-3.0) * 255.0));
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < r.image.size(); i += 4) {
+        if (r.image[i] == 0) continue;
+        ++seen;
+        EXPECT_EQ(r.image[i], 255);
+        EXPECT_NEAR(r.image[i + 1], expected, 1);
+        EXPECT_NEAR(r.image[i + 2], expected, 1);
+    }
+    EXPECT_EQ(seen, 16u);
+}
+
+TEST(PointsLinesApi, FogFollowsTheDepthAlongALineSmoothAndFlat) {
+    // From |z_e| = 2 (no fog) at x = -0.8 to |z_e| = 4 (all fog) at x = 0.8.
+    const FoggedScene s{{{-0.8f, 0.0f, -2.0f, 1.0f}, {0.8f, 0.0f, -4.0f, 1.0f}}};
+    for (auto shade : {tessera::ShadeModel::Smooth, tessera::ShadeModel::Flat}) {
+        Draw d = s.draw(Primitive::Lines, tessera::FogMode::Linear);
+        d.state.shade_model = shade;
+        d.state.line_width = 3.0f;
+        const Rendered r = render(d);
+        std::size_t seen = 0;
+        for (int row = 0; row < 32; ++row)
+            for (int col = 0; col < 32; ++col) {
+                const std::uint8_t* px = &r.image[4 * (std::size_t(row) * 32 + col)];
+                if (px[0] == 0) continue;
+                ++seen;
+                const double x_ndc = (col + 0.5) / 16.0 - 1.0;
+                const double f = std::clamp(1.0 - (x_ndc + 0.8) / 1.6, 0.0, 1.0);
+                EXPECT_NEAR(px[1], f * 255.0, 3.0) << "column " << col;
+                EXPECT_EQ(px[1], px[2]);
+            }
+        EXPECT_GT(seen, 60u);
+    }
+}
+
+// The scissor rectangle cuts points and lines like triangles (their quads
+// are set up against the scissored pixel rectangle).
+TEST(PointsLinesApi, ScissorCutsPointsAndLines) {
+    const Geometry g;
+    for (Primitive p : {Primitive::Points, Primitive::LineLoop}) {
+        Draw d = g.draw(p);
+        d.state.point_size = 9.0f;
+        d.state.line_width = 5.0f;
+        const std::size_t unscissored = lit_pixels(render(d).image);
+        d.state.scissor.enabled = true;
+        d.state.scissor.x = 4;
+        d.state.scissor.y = 6;
+        d.state.scissor.width = 20;
+        d.state.scissor.height = 15;
+        const Rendered r = render(d);
+        std::size_t inside = 0;
+        for (int row = 0; row < 32; ++row)
+            for (int col = 0; col < 32; ++col) {
+                const std::uint8_t* px = &r.image[4 * (std::size_t(row) * 32 + col)];
+                if ((px[0] | px[1] | px[2]) == 0) continue;
+                const int y = 31 - row;  // window rows are bottom first
+                EXPECT_TRUE(col >= 4 && col < 24 && y >= 6 && y < 21) << "pixel " << col << "," << y;
+                ++inside;
+            }
+        EXPECT_GT(inside, 0u);
+        EXPECT_LT(inside, unscissored);
+    }
+}

@@ -123,8 +123,8 @@ int setup_point(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out,
     // Varyings are constant over a point (its q plane is the constant 1).
     const int nv = ctx.clip_space.varyings;
     for (int i = 0; i < n; ++i)
-        for (int s = 0; s < nv; ++s)
-            out_varyings[i * nv + s] = AttributePlane{c.v[ClipVertex::kVary + s], 0.0, 0.0, 0.0f, 0.0f};
+        for (int k = 0; k < nv; ++k)
+            out_varyings[i * nv + k] = AttributePlane{c.v[ClipVertex::kVary + k], 0.0, 0.0, 0.0f, 0.0f};
     return n;
 }
 
