@@ -10,6 +10,8 @@ endif()
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(ZLIB REQUIRED)
+# Texture files (engine/scene/texture_file.cpp): OpenImageIO::OpenImageIO is
+# defined by cmake/TesseraOpenImageIO.cmake.
 
 set(TESSERA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz test runs in ctest")
 # address,undefined unless the whole build already has them (CI's ASan build).
@@ -23,7 +25,7 @@ add_library(tessera_fuzz_scene STATIC ${scene_sources})
 target_compile_options(tessera_fuzz_scene PRIVATE ${fuzz_flags})
 target_include_directories(tessera_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine/scene)
 target_link_libraries(tessera_fuzz_scene PUBLIC tessera_engine nlohmann_json::nlohmann_json
-  tinyobjloader::tinyobjloader ZLIB::ZLIB)
+  tinyobjloader::tinyobjloader ZLIB::ZLIB OpenImageIO::OpenImageIO)
 
 function(tessera_fuzzer name corpus)
   add_executable(${name} ${ARGN})
