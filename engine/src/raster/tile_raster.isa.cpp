@@ -18,12 +18,8 @@
 #include <cmath>
 #include <cstdint>
 
-// The same float operation sequence at every level: no fused multiply-add.
-#if defined(__clang__)
-#pragma clang fp contract(off)
-#elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
-#endif
+// The same float operation sequence at every level: cmake/TesseraIsa.cmake
+// compiles every *.isa.cpp with -ffp-contract=off (no fused multiply-add).
 
 namespace tessera::detail::TESSERA_ISA_NS {
 

@@ -10,12 +10,8 @@
 
 #include <tessera/simd/isa_lanes.h>
 
-// The same float operation sequence at every level: no fused multiply-add.
-#if defined(__clang__)
-#pragma clang fp contract(off)
-#elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
-#endif
+// The same float operation sequence at every level: cmake/TesseraIsa.cmake
+// compiles every *.isa.cpp with -ffp-contract=off (no fused multiply-add).
 
 namespace tessera::detail::TESSERA_ISA_NS {
 
