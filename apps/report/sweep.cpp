@@ -68,17 +68,40 @@ reference::ReferenceImage build_reference(const SceneCase& sc, const SweepOption
     return img;
 }
 
+// Per-vertex (Gouraud) or per-pixel (Phong) lighting, both with
+// GL_NORMALIZE (Phong renormalizes the interpolated normal per pixel only
+// then; the meshes' unit normals are unchanged by it).
+void shading(RenderConfig& c, ShadeModel m) {
+    c.state_patches.push_back([m](DrawState& s) {
+        s.shade_model = m;
+        s.normalize = NormalizeMode::Normalize;
+    });
+}
+
 }  // namespace
 
 std::vector<KnobFamily> knob_families(bool quick) {
     std::vector<KnobFamily> f;
+    const std::vector<int> segments =
+        quick ? std::vector<int>{8, 16, 32, 64, 128, 256} : std::vector<int>{8, 16, 32, 64, 128, 256, 512};
     KnobFamily tess{"tessellation", {}, true};
-    for (int n : quick ? std::vector<int>{8, 16, 32, 64, 128, 256} : std::vector<int>{8, 16, 32, 64, 128, 256, 512})
-        tess.values.push_back({std::to_string(n), [n](RenderConfig& c) { c.segments = n; }});
+    for (int n : segments) tess.values.push_back({std::to_string(n), [n](RenderConfig& c) { c.segments = n; }});
     f.push_back(tess);
+    // The same tessellations lit per pixel: Phong against Gouraud at equal
+    // tessellation, and what its per-pixel lighting costs.
+    KnobFamily phong_tess{"phong_tessellation", {}, true};
+    for (int n : segments)
+        phong_tess.values.push_back({std::to_string(n), [n](RenderConfig& c) {
+                                         c.segments = n;
+                                         shading(c, ShadeModel::Phong);
+                                     }});
+    f.push_back(phong_tess);
 
     f.push_back({"shade_model",
                  {{"flat", [](RenderConfig& c) { c.flat = true; }}, {"smooth", [](RenderConfig& c) { c.flat = false; }}}});
+    f.push_back({"shading",
+                 {{"gouraud", [](RenderConfig& c) { shading(c, ShadeModel::Smooth); }},
+                  {"phong", [](RenderConfig& c) { shading(c, ShadeModel::Phong); }}}});
 
     KnobFamily simd{"simd", {}};
     const SimdLevel best = detect_simd_level();

@@ -34,7 +34,8 @@ struct KnobFamily {
     bool needs_procedural = false;  // only meaningful on the procedural scenes (tessellation)
 };
 
-// The families: tessellation, shade model, SIMD level (those the CPU has),
+// The families: tessellation (Gouraud and Phong), shade model, shading
+// (Gouraud or Phong, GL_NORMALIZE), SIMD level (those the CPU has),
 // thread count, tile size, and DeviceOptions' speed knobs: interpolation,
 // fast math (rsqrt, pow), subpixel bits.
 std::vector<KnobFamily> knob_families(bool quick);

@@ -184,8 +184,10 @@ Object parse_object(const Value& v, const SceneState& scene, MeshContext& meshes
     s.lighting = o.get_bool("lighting", s.lighting);
     s.color = o.get_color("color", s.color);
     s.color_material = o.get_bool("color_material", s.color_material);
-    s.shade_model = get_enum<ShadeModel>(o, "shade_model", {{"smooth", ShadeModel::Smooth}, {"flat", ShadeModel::Flat}},
-                                         s.shade_model);
+    // "phong": tessera's extension to the format (README, "Per-pixel Phong shading").
+    s.shade_model = get_enum<ShadeModel>(
+        o, "shade_model", {{"smooth", ShadeModel::Smooth}, {"flat", ShadeModel::Flat}, {"phong", ShadeModel::Phong}},
+        s.shade_model);
     s.normalize = get_enum<NormalizeMode>(o, "normalize",
                                           {{"none", NormalizeMode::None},
                                            {"rescale", NormalizeMode::Rescale},

@@ -7,6 +7,9 @@ tessera_test(reference_analytic_test SOURCES analytic_reference_test.cpp accurac
 # The double-precision reference pipeline and the fast-math knobs against it.
 tessera_test(reference_precise_test SOURCES precise_reference_test.cpp LIBS tessera_reference)
 
+# Per-pixel Phong shading: against the analytic shapes, Gouraud, stiff input.
+tessera_test(reference_phong_test SOURCES phong_test.cpp LIBS tessera_reference)
+
 # tessera-report --quick end to end (only where the tools are built).
 if(TARGET tessera-report)
   find_package(OpenImageIO REQUIRED)

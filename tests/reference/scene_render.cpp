@@ -44,7 +44,7 @@ std::string ProceduralScene::json() const {
     {"position": [-2, 0.5, 2, 1], "diffuse": [0.3, 0.4, 0.8, 1], "specular": [0.5, 0.5, 0.5, 1],
      "attenuation": [1, 0.05, 0.02]}
   ],
-  "objects": [{"mesh": )" + mesh + transform + R"(, "shade_model": ")" + (flat ? "flat" : "smooth") + R"(",
+  "objects": [{"mesh": )" + mesh + transform + R"(, "shade_model": ")" + (flat ? "flat" : phong ? "phong" : "smooth") + R"(",
     "material": {"ambient": [0.3, 0.2, 0.2, 1], "diffuse": [0.8, 0.5, 0.4, 1],
                  "specular": [0.8, 0.8, 0.8, 1], "shininess": )" + std::to_string(shininess) + R"(},
     "cull_face": "back"}]

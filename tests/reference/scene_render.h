@@ -30,6 +30,7 @@ struct ProceduralScene {
     ShapeKind kind = ShapeKind::Sphere;
     int segments = 32;   // sphere slices (stacks = segments/2); torus rings (sides = segments/2)
     bool flat = false;   // shade_model "flat" instead of "smooth"
+    bool phong = false;  // shade_model "phong" (per-pixel lighting) instead of "smooth"
     int width = 256, height = 256;
     double shininess = 24.0;
 

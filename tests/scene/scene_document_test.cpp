@@ -146,8 +146,8 @@ TEST(SceneDocument, LoadSceneResolvesMeshPathsAgainstTheSceneFolder) {
 
 TEST(SceneDocument, WrongTypesNameTheValue) {
     EXPECT_SCENE_ERROR(document(object(kTriangle, R"("lighting": 1)")), "objects[0].lighting: must be true or false");
-    EXPECT_SCENE_ERROR(document(object(kTriangle, R"("shade_model": "phong")")),
-                       "objects[0].shade_model: must be one of \"smooth\" or \"flat\"");
+    EXPECT_SCENE_ERROR(document(object(kTriangle, R"("shade_model": "gouraud")")),
+                       "objects[0].shade_model: must be one of \"smooth\", \"flat\" or \"phong\"");
     EXPECT_SCENE_ERROR(document(object(kTriangle, R"("cull_face": 0)")), "objects[0].cull_face: must be one of");
     EXPECT_SCENE_ERROR(document("7"), "objects[0]: must be an object");
     EXPECT_SCENE_ERROR(document("", R"("lights": {}, )"), "lights: must be an array");

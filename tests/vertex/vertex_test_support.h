@@ -57,18 +57,21 @@ struct OutputBuffers {
     std::vector<std::vector<float>> arrays;
     ShadedVertices out;
 
-    OutputBuffers(std::size_t count, bool two_sided, int planes) : n(count), padded(detail::padded_vertex_count(count)) {
+    OutputBuffers(std::size_t count, bool two_sided, int planes, const detail::VaryingLayout& varyings = {})
+        : n(count), padded(detail::padded_vertex_count(count)) {
         auto make = [&] {
             arrays.emplace_back(padded + kGuard, kSentinel);
             return arrays.back().data();
         };
-        arrays.reserve(16);
+        arrays.reserve(32);  // pointers into it are kept: no reallocation
         out.count = count;
         for (float*& p : out.clip) p = make();
         for (float*& p : out.front) p = make();
         if (two_sided)
             for (float*& p : out.back) p = make();
         for (int i = 0; i < planes; ++i) out.clip_dist[i] = make();
+        out.varyings = varyings;
+        for (int i = 0; i < varyings.count; ++i) out.varying[i] = make();
     }
     bool guard_intact() const {
         for (const auto& a : arrays)

@@ -5,6 +5,7 @@
 // features is compiled away).
 #include "vertex_test_support.h"
 
+#include "vertex/varyings.h"
 #include "vertex/vertex_variants.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,9 @@ DrawState random_state_for(Random& r, int target) {
     DrawState s = random_state(r);
     const unsigned f = kVertexVariants[target].features;
     if (!(f & detail::kFeatureLighting)) s.lighting = false;
+    // Phong draws all go to phong_varyings: the generic target gets none.
+    const bool phong = (f & detail::kFeaturePhong) && target != kGenericVertexVariant;
+    s.shade_model = phong ? ShadeModel::Phong : ShadeModel::Smooth;
     if (!(f & detail::kFeatureLocalViewer)) s.light_model.local_viewer = false;
     if (!(f & detail::kFeatureTwoSided)) s.light_model.two_sided = false;
     if (!(f & detail::kFeatureColorMaterial)) s.color_material = false;
@@ -41,7 +45,8 @@ DrawState random_state_for(Random& r, int target) {
 }
 
 OutputBuffers shade_uniforms(const KernelCopy& k, const VertexUniforms& u, const DrawState& s, const Mesh& m) {
-    OutputBuffers b(m.positions.size(), s.lighting && s.light_model.two_sided, s.clip_plane_count);
+    OutputBuffers b(m.positions.size(), s.lighting && s.light_model.two_sided, s.clip_plane_count,
+                    detail::varying_layout_of(s));
     k.shade(u, m.input(), 0, m.positions.size(), b.out);
     return b;
 }
@@ -99,13 +104,17 @@ TEST(VertexVariants, NameIsTheSelectedVariant) {
     spot.lights[2].spot_cutoff = 30.0f;
     DrawState two_sided = diffuse;
     two_sided.light_model.two_sided = true;
+    DrawState phong = spot;  // whatever the lights: the raster lights
+    phong.shade_model = ShadeModel::Phong;
+    phong.light_model.two_sided = true;
     struct Case {
         const DrawState* s;
         const char* name;
     };
     for (const Case& c : {Case{&unlit, "unlit"}, Case{&diffuse, "directional_diffuse_1"},
                           Case{&diffuse3, "directional_diffuse"}, Case{&specular, "directional_specular"},
-                          Case{&point, "point_specular"}, Case{&spot, "generic"}, Case{&two_sided, "generic"}}) {
+                          Case{&point, "point_specular"}, Case{&spot, "generic"}, Case{&two_sided, "generic"},
+                          Case{&phong, "phong_varyings"}}) {
         VertexUniforms u = detail::make_vertex_uniforms(*c.s);
         EXPECT_EQ(std::string(detail::vertex_kernel_name(u)), c.name);
         EXPECT_EQ(std::string(detail::vertex_kernel_name(u)), kVertexVariants[detail::vertex_variant_index(u)].name);

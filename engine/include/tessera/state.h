@@ -52,7 +52,11 @@ struct LightModel {
 
 enum class CullFace : std::uint8_t { None, Back, Front, FrontAndBack };
 enum class FrontFace : std::uint8_t { CCW, CW };
-enum class ShadeModel : std::uint8_t { Smooth, Flat };
+/// Smooth (Gouraud) and Flat are OpenGL's. Phong is tessera's extension:
+/// the lighting equation evaluated per pixel, from the eye-space normal and
+/// eye position interpolated perspective-correctly (the normal renormalized
+/// per pixel under NormalizeMode::Normalize). Without lighting it is Smooth.
+enum class ShadeModel : std::uint8_t { Smooth, Flat, Phong };
 enum class NormalizeMode : std::uint8_t { None, Rescale, Normalize };
 enum class CompareFunc : std::uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
 enum class BlendMode : std::uint8_t { None, Alpha, Add };

@@ -52,7 +52,7 @@ void allocate_outputs(Arena& arena, const DrawState& state, std::size_t vertex_c
     v.count = vertex_count;
     for (float*& p : v.clip) p = alloc_floats(arena, n);
     for (float*& p : v.front) p = alloc_floats(arena, n);
-    if (state.lighting && state.light_model.two_sided)
+    if (state.lighting && state.light_model.two_sided && state.shade_model != ShadeModel::Phong)
         for (float*& p : v.back) p = alloc_floats(arena, n);
     for (int i = 0; i < state.clip_plane_count; ++i) v.clip_dist[i] = alloc_floats(arena, n);
     v.outcode = arena.allocate_array<std::uint32_t>(n);
@@ -161,6 +161,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
                                        knobs_.subpixel_bits);
         w->uniforms.fast_rsqrt = knobs_.fast_rsqrt;
         w->uniforms.fast_pow = knobs_.fast_pow;
+        if (w->uniforms.phong) w->setup.phong = &w->uniforms;  // the raster lights per pixel
         w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
         allocate_outputs(arena_, lit_state(draw), draw.mesh.vertex_count, w->verts);
         block_total += vertex_blocks(*w);

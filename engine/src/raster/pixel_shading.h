@@ -1,12 +1,14 @@
 // Per-pixel work of the tile kernels (pipeline.md 6): depth test, perspective-
-// correct color, the per-pixel stages (each in its own header: fog, alpha
-// test), blending and the RGBA8 store of one row of an 8x8 block.
+// correct color (or per-pixel lighting), the per-pixel stages (each in its
+// own header: Phong, fog, alpha test), blending and the RGBA8 store of one
+// row of an 8x8 block.
 // Include ONLY from *.isa.cpp files (it uses TESSERA_ISA_NS's Lanes).
 #pragma once
 
 #include "raster/pixel_alpha_test.h"
 #include "raster/pixel_fog.h"
 #include "raster/pixel_lanes.h"
+#include "raster/pixel_phong.h"
 #include "raster/pixel_varyings.h"
 #include "raster/raster_kernels.h"
 #include "setup/raster_limits.h"
@@ -48,18 +50,24 @@ struct State {
             return true;
         else return ps.depth_write;
     }
+    // Phong kernels read fog and alpha test at run time.
     static bool fog(const PixelState& ps) {
-        if constexpr (V.generic) return ps.fog.enabled;
+        if constexpr (V.generic || V.phong) return ps.fog.enabled;
         else return V.fog;
     }
     static bool alpha_test(const PixelState& ps) {
-        if constexpr (V.generic) return ps.alpha_test.enabled;
+        if constexpr (V.generic || V.phong) return ps.alpha_test.enabled;
         else return V.alpha_test;
     }
     // The draw has varyings (compile-time false for kernels of no stage that reads them).
     static bool varyings(const PixelState& ps) {
         if constexpr (V.generic) return ps.varying_count > 0;
-        else return V.fog;
+        else return V.fog || V.phong;
+    }
+    // Per-pixel lighting (compile-time false outside the Phong and generic kernels).
+    static bool phong(const PixelState& ps) {
+        if constexpr (V.generic) return ps.phong.uniforms != nullptr;
+        else return V.phong;
     }
 };
 
@@ -81,10 +89,11 @@ inline Lanes::I mul8(Lanes::I x, Lanes::I y) {
 // Shades the pixels `bits` (bit c = column c) of row r of a block. Always
 // inlined into the block loop, so what is the same for every row (the
 // block's planes, a flat color's bytes) is computed once per block.
+// back_face: the triangle's kTriangleBackFace (Phong only).
 template <KernelVariant V>
 [[gnu::always_inline]] inline std::uint64_t shade_row(const BlockPlanes& bp, const BlockVaryings& bvary,
                                                      const PixelState& ps, std::uint32_t* color, float* depth, int r,
-                                                     unsigned bits) {
+                                                     unsigned bits, bool back_face) {
     using L = Lanes;
     using S = State<V>;
     std::uint64_t written = 0;
@@ -112,7 +121,11 @@ template <KernelVariant V>
             inv_q = L::div(L::fsplat(1.0f), plane_at(bp, BlockPlanes::kQ, fr, fc));
         [[maybe_unused]] const PixelVaryings pv{bvary, fr, fc, inv_q};
         L::F c[4];
-        if (S::smooth(ps) && S::perspective(ps)) {
+        if (S::phong(ps)) {
+            // The vertex color, unclamped, lit per pixel.
+            for (int k = 0; k < 4; ++k) c[k] = L::mul(plane_at(bp, BlockPlanes::kColor + k, fr, fc), inv_q);
+            phong_shade(ps.phong, pv, back_face, c);
+        } else if (S::smooth(ps) && S::perspective(ps)) {
             for (int k = 0; k < 4; ++k)
                 c[k] = L::clamp01(L::mul(plane_at(bp, BlockPlanes::kColor + k, fr, fc), inv_q));
         } else if (S::smooth(ps)) {

@@ -6,7 +6,7 @@ namespace tessera::detail {
 
 PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
     PixelState ps;
-    ps.smooth = d.shade_model == ShadeModel::Smooth;
+    ps.smooth = d.shade_model != ShadeModel::Flat;  // Phong interpolates the unlit colors
     ps.perspective = !d.affine;
     ps.depth_test = d.depth_test && has_depth_buffer;  // no depth buffer: the test always passes, nothing is written
     ps.depth_write = d.depth_write;
@@ -27,6 +27,10 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
         ps.alpha_test.func = d.alpha_test.func;
         ps.alpha_test.ref = float_to_unorm8(d.alpha_test.ref);
     }
+    if (d.phong) {
+        ps.phong.uniforms = d.phong;
+        ps.phong.slot = d.varyings.slot[kVaryingNormalX];  // the six kinds are consecutive (shaded_vertices.h)
+    }
     return ps;
 }
 
@@ -41,6 +45,13 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
     v.blend = ps.blend;
     v.fog = ps.fog.enabled;
     v.alpha_test = ps.alpha_test.enabled;
+    if (ps.phong.uniforms) {
+        v.phong = true;
+        v.perspective = true;  // varyings divide by q anyway (q = 1 with affine interpolation)
+        v.fog = v.alpha_test = false;  // read at run time
+        v.depth = DepthVariant::Runtime;
+        return v;
+    }
     if (v.fog || v.alpha_test) v.depth = DepthVariant::Runtime;
     else if (!ps.depth_test) v.depth = DepthVariant::Off;
     else if (ps.depth_write && ps.depth_func == CompareFunc::Less) v.depth = DepthVariant::LessWrite;
@@ -52,7 +63,10 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
 std::string raster_kernel_name(const PixelState& ps, bool generic) {
     const KernelVariant v = kernel_variant(ps, generic);
     if (v.generic) return "raster=generic";
-    std::string s = !v.smooth ? "raster=flat" : v.perspective ? "raster=smooth" : "raster=smooth_affine";
+    std::string s = v.phong         ? "raster=phong"
+                    : !v.smooth     ? "raster=flat"
+                    : v.perspective ? "raster=smooth"
+                                    : "raster=smooth_affine";
     switch (v.depth) {
         case DepthVariant::Off: s += "/depth_off"; break;
         case DepthVariant::LessWrite: s += "/depth_less_write"; break;
@@ -64,14 +78,14 @@ std::string raster_kernel_name(const PixelState& ps, bool generic) {
         case BlendMode::Alpha: s += "/blend_alpha"; break;
         case BlendMode::Add: s += "/blend_add"; break;
     }
-    if (v.fog) {
+    if (v.fog || (v.phong && ps.fog.enabled)) {
         switch (ps.fog.mode) {
             case FogMode::Linear: s += "/fog_linear"; break;
             case FogMode::Exp: s += "/fog_exp"; break;
             case FogMode::Exp2: s += "/fog_exp2"; break;
         }
     }
-    if (v.alpha_test) s += "/alpha_test";
+    if (v.alpha_test || (v.phong && ps.alpha_test.enabled)) s += "/alpha_test";
     return s;
 }
 

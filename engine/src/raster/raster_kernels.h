@@ -39,6 +39,12 @@ struct PixelAlphaTest {
     int ref = 0;  // 0..255, as float_to_unorm8 stores it
 };
 
+// Per-pixel lighting (ShadeModel::Phong, raster/pixel_phong.h).
+struct PixelPhong {
+    const VertexUniforms* uniforms = nullptr;  // DrawSetup::phong; null: not Phong
+    int slot = -1;  // varying slot of kVaryingNormalX; normal y, z and P x, y, z follow
+};
+
 // What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
@@ -50,6 +56,7 @@ struct PixelState {
     int varying_count = 0;  // varying planes per record (DrawSetup::varyings)
     PixelFog fog;
     PixelAlphaTest alpha_test;
+    PixelPhong phong;
 };
 
 PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
@@ -61,7 +68,9 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
 // at run time (DepthVariant::Runtime), and the fog mode is a run-time
 // switch per row.
 // `generic` reads everything from PixelState at run time
-// (DeviceOptions::generic_kernels).
+// (DeviceOptions::generic_kernels). Phong kernels specialize only the blend
+// mode: depth, fog and alpha test are read at run time (the per-pixel
+// lighting dominates their cost).
 enum class DepthVariant : std::uint8_t { Off, LessWrite, LEqualWrite, Runtime };
 struct KernelVariant {
     bool generic = false;
@@ -71,10 +80,11 @@ struct KernelVariant {
     DepthVariant depth = DepthVariant::LessWrite;
     bool fog = false;
     bool alpha_test = false;
+    bool phong = false;  // per-pixel lighting (smooth, perspective, DepthVariant::Runtime)
 };
 
 KernelVariant kernel_variant(const PixelState& ps, bool generic);
-// "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat), with
+// "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat, phong), with
 // "/fog_linear" (or _exp, _exp2) and "/alpha_test" when on, or "raster=generic".
 std::string raster_kernel_name(const PixelState& ps, bool generic);
 

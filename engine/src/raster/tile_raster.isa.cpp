@@ -84,7 +84,7 @@ std::uint64_t coverage_32(const TriangleRecord& t, unsigned edges, const std::in
 
 template <KernelVariant V>
 std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
-                          const TileTarget& tt, int bx, int by, std::uint64_t mask) {
+                          const TileTarget& tt, int bx, int by, std::uint64_t mask, bool back_face) {
     using S = State<V>;
     const bool depth_test = S::depth_test(ps);
     std::uint64_t written = 0;
@@ -96,7 +96,7 @@ std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, con
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
         float* depth = depth_test ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<V>(bp, bvary, ps, color, depth, r, bits);
+            written += shade_row<V>(bp, bvary, ps, color, depth, r, bits, back_face);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -108,7 +108,7 @@ std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, con
             color_copy[i] = color[i];
             if (depth_test) depth_copy[i] = depth[i];
         }
-        written += shade_row<V>(bp, bvary, ps, color_copy, depth_copy, r, bits);
+        written += shade_row<V>(bp, bvary, ps, color_copy, depth_copy, r, bits, back_face);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
             if (depth_test) depth[i] = depth_copy[i];
@@ -127,15 +127,16 @@ inline bool constant_color(const BlockPlanes& b) {
     return constant;
 }
 
-// shade_block, through the flat variant of V where that gives the same bytes.
+// shade_block, through the flat variant of V where that gives the same bytes
+// (not for Phong: its colors are lit per pixel).
 template <KernelVariant V>
 std::uint64_t shade_block_any(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
-                              const TileTarget& tt, int bx, int by, std::uint64_t mask) {
-    if constexpr (!V.generic && V.smooth) {
+                              const TileTarget& tt, int bx, int by, std::uint64_t mask, bool back_face = false) {
+    if constexpr (!V.generic && V.smooth && !V.phong) {
         constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth, V.fog, V.alpha_test};
-        if (constant_color(bp)) return shade_block<kFlat>(bp, bvary, ps, tt, bx, by, mask);
+        if (constant_color(bp)) return shade_block<kFlat>(bp, bvary, ps, tt, bx, by, mask, false);
     }
-    return shade_block<V>(bp, bvary, ps, tt, bx, by, mask);
+    return shade_block<V>(bp, bvary, ps, tt, bx, by, mask, back_face);
 }
 
 // Hierarchical depth (TileTarget::block_zmax): true if no pixel of the block
@@ -169,7 +170,7 @@ std::uint64_t draw_block_record(const BlockRecord& b, const PixelState& ps, cons
                       ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
                       : nullptr;
     if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
-    static constexpr BlockVaryings kNone{};  // draws with varyings make no BlockRecords
+    static constexpr BlockVaryings kNone{};  // draws with varyings (Phong too) make no BlockRecords
     const std::uint64_t n = shade_block_any<V>(b.planes, kNone, ps, tt, bx, by, b.mask);
     if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, b.z_hi, *zmax);
     return n;
@@ -243,7 +244,8 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, c
                             continue;
                         }
                     }
-                    const std::uint64_t n = shade_block_any<V>(bp, bvary, ps, tt, bx, by, mask);
+                    const std::uint64_t n =
+                        shade_block_any<V>(bp, bvary, ps, tt, bx, by, mask, (t.flags & kTriangleBackFace) != 0);
                     written += n;
                     if (zmax) update_zmax(depth_func, S::depth_write(ps), n == 64, zb.hi, *zmax);
                 }
@@ -310,9 +312,23 @@ DrawTrianglesFn select_blend(const KernelVariant& v) {
     return select_depth<Smooth, Perspective, BlendMode::None>(v);
 }
 
+// Phong: one kernel per blend mode (the rest is read at run time).
+DrawTrianglesFn select_phong(const KernelVariant& v) {
+    constexpr auto variant = [](BlendMode b) {
+        return KernelVariant{false, true, true, b, DepthVariant::Runtime, false, false, true};
+    };
+    switch (v.blend) {
+        case BlendMode::Alpha: return &draw_triangles<variant(BlendMode::Alpha)>;
+        case BlendMode::Add: return &draw_triangles<variant(BlendMode::Add)>;
+        case BlendMode::None: break;
+    }
+    return &draw_triangles<variant(BlendMode::None)>;
+}
+
 }  // namespace
 
 DrawTrianglesFn select_draw_triangles(const KernelVariant& v) {
+    if (v.phong) return select_phong(v);
     if (v.generic) return &draw_triangles<KernelVariant{true, true, true, BlendMode::None, DepthVariant::Runtime}>;
     if (!v.smooth) return select_blend<false, false>(v);
     return v.perspective ? select_blend<true, true>(v) : select_blend<true, false>(v);

@@ -14,6 +14,8 @@
 
 namespace tessera::detail {
 
+struct VertexUniforms;  // vertex/vertex_uniforms.h
+
 // A point size or line width (validated: finite, in [1, 64]) rounded to
 // whole pixels, halves up, as OpenGL rounds non-antialiased sizes.
 inline int whole_pixels(float size) { return std::clamp(int(std::floor(size + 0.5f)), 1, 64); }
@@ -38,6 +40,9 @@ struct DrawSetup {
     bool affine = false;
     int subpixel_bits = 8;
     VaryingLayout varyings;  // the draw's varyings (ShadedVertices::varyings)
+    // ShadeModel::Phong with lighting: the draw's uniforms, for the raster's
+    // per-pixel lighting (in the frame arena with the draw); null otherwise.
+    const VertexUniforms* phong = nullptr;
     Fog fog;                 // color already clamped to [0, 1]
     AlphaTest alpha_test;
     Scissor scissor;         // validated: width, height >= 0

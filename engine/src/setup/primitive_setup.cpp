@@ -41,8 +41,9 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     ctx.clip_space.varyings = verts.varyings.count;
     if (draw.scissor.enabled)
         apply_scissor(ctx.viewport, draw.scissor.x, draw.scissor.y, draw.scissor.width, draw.scissor.height);
-    ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;
-    ctx.smooth = draw.shade_model == ShadeModel::Smooth;
+    ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;  // never with Phong (no back colors)
+    ctx.smooth = draw.shade_model != ShadeModel::Flat;  // Phong interpolates the (unlit) colors too
+    ctx.phong_back_faces = draw.phong && draw.two_sided;
     ctx.affine = draw.affine;
     return ctx;
 }
@@ -84,9 +85,10 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
     const float* varyings[3] = {vary[0], vary[1], vary[2]};
     for (int s = 0; s < nv; ++s)
         for (int i = 0; i < 3; ++i) vary[i][s] = sv.varying[s][idx[i]];
-    return setup_triangle(tri, area2, colors, rgba[2], ctx.smooth, ctx.viewport, out[0], varyings, nv, out_varyings)
-               ? 1
-               : 0;
+    if (!setup_triangle(tri, area2, colors, rgba[2], ctx.smooth, ctx.viewport, out[0], varyings, nv, out_varyings))
+        return 0;
+    if (ctx.phong_back_faces && !front) out[0].flags |= kTriangleBackFace;
+    return 1;
 }
 
 }  // namespace
@@ -187,8 +189,10 @@ int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* 
         const float* varyings[3] = {poly[0].v + ClipVertex::kVary, poly[i].v + ClipVertex::kVary,
                                     poly[i + 1].v + ClipVertex::kVary};
         if (setup_triangle(tri, area2, colors, back_colors ? flat_back : flat_front, ctx.smooth, ctx.viewport,
-                           out[records], varyings, nv, nv ? out_varyings + records * nv : nullptr))
+                           out[records], varyings, nv, nv ? out_varyings + records * nv : nullptr)) {
+            if (ctx.phong_back_faces && !front) out[records].flags |= kTriangleBackFace;
             ++records;
+        }
     }
     if (any_kept)
         ++stats.triangles_drawn;

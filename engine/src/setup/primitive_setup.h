@@ -27,6 +27,9 @@ struct PrimitiveContext {
     bool two_sided = false;  // back-facing triangles take verts->back
     bool smooth = true;
     bool affine = false;  // DrawSetup::affine
+    // Phong with two-sided lighting: back faces keep the (unlit) front
+    // colors and are marked kTriangleBackFace for the raster to light.
+    bool phong_back_faces = false;
 };
 
 PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVertices& verts, int width, int height);

@@ -33,6 +33,9 @@ enum TriangleFlags : std::uint32_t {
     // The pixel box lies in one aligned 8x8 block and block_mask is its exact
     // coverage (decided at setup): the rasterizer tests no edge.
     kTriangleBlockMask = 1u << 1,
+    // Back-facing, in a Phong draw with two-sided lighting: the raster
+    // lights its pixels with -n and the back material (raster/pixel_phong.h).
+    kTriangleBackFace = 1u << 2,
 };
 
 struct TriangleRecord {

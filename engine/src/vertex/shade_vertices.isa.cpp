@@ -51,6 +51,12 @@ void write_varyings(const VaryingLayout& l, const Vec4<V>& eye, std::size_t i, S
     // Signed: |z_e| is not linear along an edge crossing the eye plane, z_e
     // is (clipping and interpolation keep it exact); the fog stage takes |.|.
     if (l.has(kVaryingFogDepth)) put(out.varying[l.slot[kVaryingFogDepth]] + i, eye.z / eye.w);
+    if (l.has(kVaryingEyeX)) {  // Phong: P = eye / w, as the vertex lighting computes it
+        const V inv_w = rcp(eye.w);
+        put(out.varying[l.slot[kVaryingEyeX]] + i, eye.x * inv_w);
+        put(out.varying[l.slot[kVaryingEyeY]] + i, eye.y * inv_w);
+        put(out.varying[l.slot[kVaryingEyeZ]] + i, eye.z * inv_w);
+    }
 }
 
 // V::width consecutive vertices: positions p[4N], normals nrm[3N] (or null:
@@ -84,6 +90,23 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
         if (nrm) load3(nrm, n_object);
         else n_object = {V(0.0f), V(0.0f), V(1.0f)};
         const Vec3<V> n = eye_normal<F, M>(u, n_object);
+        if (compiled(F, kFeaturePhong) && u.phong) {
+            // Per-pixel lighting (raster/pixel_phong.h): the eye normal goes
+            // on as varyings (P did in write_varyings), the color unlit and
+            // unclamped (color_material reads it per pixel); setup makes no
+            // use of back colors (the raster lights back faces).
+            const VaryingLayout& l = out.varyings;
+            if (l.has(kVaryingNormalX)) {
+                put(out.varying[l.slot[kVaryingNormalX]] + i, n.x);
+                put(out.varying[l.slot[kVaryingNormalY]] + i, n.y);
+                put(out.varying[l.slot[kVaryingNormalZ]] + i, n.z);
+            }
+            put(out.front[0] + i, color.x);
+            put(out.front[1] + i, color.y);
+            put(out.front[2] + i, color.z);
+            put(out.front[3] + i, color.w);
+            return;
+        }
         Vec3<V> P{};
         if constexpr (needs_eye_position(F)) {
             const V inv_w = rcp(eye.w);  // lighting uses P / w (pipeline.md section 1)
@@ -152,7 +175,8 @@ constexpr ShadeVerticesFn kMathVariants[kVertexMathCount] = {
     &shade_variant<I, FastRsqrt::NewtonStep, false>, &shade_variant<I, FastRsqrt::NewtonStep, true>,
     &shade_variant<I, FastRsqrt::Raw, false>,        &shade_variant<I, FastRsqrt::Raw, true>};
 constexpr const ShadeVerticesFn* kShadeVariants[] = {kMathVariants<0>, kMathVariants<1>, kMathVariants<2>,
-                                                     kMathVariants<3>, kMathVariants<4>, kMathVariants<5>};
+                                                     kMathVariants<3>, kMathVariants<4>, kMathVariants<5>,
+                                                     kMathVariants<6>};
 static_assert(sizeof(kShadeVariants) / sizeof(kShadeVariants[0]) == kVertexVariantCount,
               "one entry per kVertexVariants entry");
 

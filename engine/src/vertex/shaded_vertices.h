@@ -73,8 +73,8 @@ inline VaryingLayout make_varying_layout(std::uint32_t kinds) {
 struct ShadedVertices {
     std::size_t count = 0;
     float* clip[4] = {};         // clip-space x, y, z, w
-    float* front[4] = {};        // front color r, g, b, a; rgb clamped to [0,1]
-    float* back[4] = {};         // back color (two-sided lighting only, else null)
+    float* front[4] = {};        // front color r, g, b, a; rgb clamped to [0,1] (Phong: the unlit vertex color)
+    float* back[4] = {};         // back color (two-sided lighting only, not Phong; else null)
     float* clip_dist[kMaxClipPlanes] = {};  // p . v_e per enabled user plane (others null)
 
     // Written by window_vertices (setup/window_vertices.h) when not null:

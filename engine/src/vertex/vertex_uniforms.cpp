@@ -81,6 +81,7 @@ VertexUniforms make_vertex_uniforms(const DrawState& s) {
     u.color_material = s.lighting && s.color_material;
     u.two_sided = s.lighting && s.light_model.two_sided;
     u.local_viewer = s.lighting && s.light_model.local_viewer;
+    u.phong = s.lighting && s.shade_model == ShadeModel::Phong;
     u.current_color = s.color;
     u.front = s.front_material;
     u.back = s.light_model.two_sided ? s.back_material : s.front_material;
@@ -139,6 +140,9 @@ VertexUniforms make_vertex_uniforms(const DrawState& s) {
         const glm::dvec4 p(s.clip_planes[std::size_t(i)]);
         u.eye_clip_planes[i] = invertible ? glm::vec4(glm::transpose(inv) * p) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     }
+    // Phong: the vertex stage only passes normals and eye positions on; the
+    // raster lights with all the uniforms above (raster/pixel_phong.h).
+    if (u.phong) features = kFeatureLighting | kFeaturePhong | (features & kFeatureClipPlanes);
     u.features = features;
     return u;
 }

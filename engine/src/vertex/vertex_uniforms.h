@@ -27,7 +27,8 @@ enum VertexFeature : unsigned {
     kFeatureTwoSided = 1u << 5,       // back colors with -n and the back material
     kFeatureColorMaterial = 1u << 6,  // the vertex color replaces ambient and diffuse
     kFeatureClipPlanes = 1u << 7,     // user clip distances are written
-    kFeaturesGeneric = (1u << 8) - 1, // everything, decided at run time
+    kFeaturePhong = 1u << 8,          // ShadeModel::Phong: normals and P as varyings, no lighting here
+    kFeaturesGeneric = (1u << 9) - 1, // everything, decided at run time
 };
 
 struct LightUniforms {
@@ -73,6 +74,11 @@ struct VertexUniforms {
     bool color_material = false;
     bool two_sided = false;  // lighting && light_model.two_sided: ShadedVertices::back is written
     bool local_viewer = false;
+    // ShadeModel::Phong with lighting: the vertex stage does not light; it
+    // passes the eye normal and eye position on as varyings and the vertex
+    // color (unclamped) as its front (and back) color; the raster lights
+    // (raster/pixel_phong.h).
+    bool phong = false;
     glm::vec4 current_color{1.0f};
 
     Material front, back;

@@ -27,6 +27,7 @@ inline constexpr VertexVariant kVertexVariants[] = {
     {"directional_diffuse", kFeatureLighting | kVariantClip, kMaxLights},
     {"directional_specular", kFeatureLighting | kFeatureSpecular | kVariantClip, kMaxLights},
     {"point_specular", kFeatureLighting | kFeatureSpecular | kFeaturePointLights | kVariantClip, kMaxLights},
+    {"phong_varyings", kFeatureLighting | kFeaturePhong | kVariantClip, kMaxLights},  // ShadeModel::Phong
     {"generic", kFeaturesGeneric, kMaxLights},
 };
 inline constexpr int kVertexVariantCount = int(sizeof(kVertexVariants) / sizeof(kVertexVariants[0]));
