@@ -99,9 +99,12 @@ std::vector<KnobFamily> knob_families(bool quick) {
 
     f.push_back({"shade_model",
                  {{"flat", [](RenderConfig& c) { c.flat = true; }}, {"smooth", [](RenderConfig& c) { c.flat = false; }}}});
+    // Only against the analytic shapes: a scene file's reference is its own
+    // per-vertex render, from which Phong differs by design, not by error.
     f.push_back({"shading",
                  {{"gouraud", [](RenderConfig& c) { shading(c, ShadeModel::Smooth); }},
-                  {"phong", [](RenderConfig& c) { shading(c, ShadeModel::Phong); }}}});
+                  {"phong", [](RenderConfig& c) { shading(c, ShadeModel::Phong); }}},
+                 true});
 
     KnobFamily simd{"simd", {}};
     const SimdLevel best = detect_simd_level();
