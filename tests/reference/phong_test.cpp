@@ -7,6 +7,7 @@
 
 #include <tessera/scene/scene.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -113,10 +114,12 @@ TEST(Phong, DeterministicAcrossThreadsTilesAndKernels) {
 // linear in the vertex color, so lighting per pixel and interpolating the
 // lit vertex colors give the same image (up to float rounding). Seen from
 // behind with two-sided lighting, both take the back material (-n); with
-// fog on, both fog the same.
-std::string plane_scene(const std::string& shade_model, bool back, bool fog) {
+// fog on, both fog the same. `extra`: more keys of the object; `near`: the
+// camera's near plane (2.5 cuts the plane: the clip path of setup).
+std::string plane_scene(const std::string& shade_model, bool back, bool fog, const std::string& extra = "",
+                        const std::string& near = "0.5") {
     return R"({"format": "tessera-scene/1", "width": 96, "height": 96,
-  "camera": {"perspective": {"fovy": 50, "near": 0.5, "far": 20},
+  "camera": {"perspective": {"fovy": 50, "near": )" + near + R"(, "far": 20},
              "look_at": {"eye": [0, -2.2, )" + std::string(back ? "-2" : "2") + R"(], "center": [0, 0, 0], "up": [0, 1, 0]}},
   "light_model": {"ambient": [0.1, 0.1, 0.1, 1], "two_sided": true},
   "lights": [{"position": [0.3, -0.2, 1, 0], "diffuse": [0.9, 0.8, 0.7, 1]},
@@ -125,32 +128,44 @@ std::string plane_scene(const std::string& shade_model, bool back, bool fog) {
                                    "normals": [[0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1]],
                                    "colors": [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1]],
                                    "indices": [0, 1, 2, 0, 2, 3]}},
-               "color_material": true, "shade_model": ")" + shade_model + R"(",)" +
+               "color_material": true, "shade_model": ")" + shade_model + R"(", )" + extra +
            (fog ? R"( "fog": {"mode": "linear", "start": 1, "end": 6, "color": [0.2, 0.3, 0.9, 1]},)" : "") + R"(
                "back_material": {"ambient": [0.1, 0.9, 0.1, 1], "diffuse": [0.2, 0.8, 0.3, 1]}}]
 })";
 }
 
 TEST(Phong, EqualsGouraudWhereLightingIsLinear) {
-    for (bool fog : {false, true})
-        for (bool back : {false, true})
-            for (SimdLevel level : levels()) {
-                SCOPED_TRACE(std::string(to_string(level)) + (back ? " back" : " front") + (fog ? " fog" : ""));
-                DeviceOptions o;
-                o.simd = level;
-                const scene::Scene g = scene::parse_scene(plane_scene("smooth", back, fog), ".");
-                const scene::Scene ph = scene::parse_scene(plane_scene("phong", back, fog), ".");
-                const TimedRender a = render_scene(g, o), b = render_scene(ph, o);
-                const auto d = conformance::compare_rgba8(a.rgba, b.rgba, g.width, g.height);
-                EXPECT_LE(d.max_abs, 1) << d.summary();
-                EXPECT_GT(d.pixels, 0u);
-                EXPECT_NE(a.rgba, std::vector<std::uint8_t>(a.rgba.size(), 0));
-                ASSERT_EQ(b.stats.draw_kernels.size(), 1u);
-                EXPECT_NE(b.stats.draw_kernels[0].find(fog ? "raster=phong/depth_runtime/blend_none/fog_linear"
-                                                           : "raster=phong/depth_runtime/blend_none"),
-                          std::string::npos)
-                    << b.stats.draw_kernels[0];
-            }
+    struct Cut {
+        const char* name;
+        std::string extra, near;
+    };
+    const Cut cuts[] = {{"whole", "", "0.5"},
+                        {"user clip plane", R"("clip_planes": [[1, 0.3, 0, 0.2]],)", "0.5"},
+                        {"near plane", "", "2.5"}};
+    for (const Cut& cut : cuts)
+        for (bool fog : {false, true})
+            for (bool back : {false, true})
+                for (SimdLevel level : levels()) {
+                    SCOPED_TRACE(std::string(to_string(level)) + (back ? " back" : " front") + (fog ? " fog " : " ") +
+                                 cut.name);
+                    DeviceOptions o;
+                    o.simd = level;
+                    const scene::Scene g = scene::parse_scene(plane_scene("smooth", back, fog, cut.extra, cut.near), ".");
+                    const scene::Scene ph = scene::parse_scene(plane_scene("phong", back, fog, cut.extra, cut.near), ".");
+                    const TimedRender a = render_scene(g, o), b = render_scene(ph, o);
+                    const auto d = conformance::compare_rgba8(a.rgba, b.rgba, g.width, g.height);
+                    EXPECT_LE(d.max_abs, 1) << d.summary();
+                    EXPECT_GT(d.pixels, 0u);
+                    EXPECT_NE(a.rgba, std::vector<std::uint8_t>(a.rgba.size(), 0));
+                    ASSERT_EQ(b.stats.draw_kernels.size(), 1u);
+                    EXPECT_NE(b.stats.draw_kernels[0].find(fog ? "raster=phong/depth_runtime/blend_none/fog_linear"
+                                                               : "raster=phong/depth_runtime/blend_none"),
+                              std::string::npos)
+                        << b.stats.draw_kernels[0];
+                    if (&cut != &cuts[0]) {
+                        EXPECT_GT(b.stats.triangles_clipped, 0u);
+                    }
+                }
     // Without color_material the back face shows the back material (green),
     // as with Gouraud's two-sided lighting.
     auto material_plane = [](const std::string& shade_model, bool back) {
@@ -165,6 +180,56 @@ TEST(Phong, EqualsGouraudWhereLightingIsLinear) {
     EXPECT_GT(int(back.rgba[center + 1]), int(back.rgba[center + 0]) + 40);
     EXPECT_NE(front.rgba, back.rgba);
     EXPECT_LE(conformance::compare_rgba8(back.rgba, gouraud_back.rgba, 96, 96).max_abs, 1);
+}
+
+// Points and lines are lit like triangles (front material): per pixel along
+// a line, constant on a point; the same as Gouraud where lighting is linear.
+TEST(Phong, PointsAndLinesEqualGouraudWhereLinear) {
+    const std::string triangles = R"("primitive": "triangles")";
+    for (const std::string& prim :
+         {std::string(R"("primitive": "line_loop")"), std::string(R"("primitive": "points")")})
+        for (bool back : {false, true}) {
+            const std::string size = prim.find("points") != std::string::npos ? R"("point_size": 5,)" : R"("line_width": 3,)";
+            auto make = [&](const char* shade) {
+                return scene::parse_scene(replaced(plane_scene(shade, back, false, size), triangles, prim), ".");
+            };
+            const TimedRender g = render_scene(make("smooth"), {}), p = render_scene(make("phong"), {});
+            const auto d = conformance::compare_rgba8(g.rgba, p.rgba, 96, 96);
+            EXPECT_LE(d.max_abs, 1) << prim << ": " << d.summary();
+            EXPECT_GT(p.stats.pixels_shaded, 20u) << prim;
+            ASSERT_EQ(p.stats.draw_kernels.size(), 1u);
+            EXPECT_NE(p.stats.draw_kernels[0].find("raster=phong"), std::string::npos) << p.stats.draw_kernels[0];
+        }
+}
+
+// A Phong draw changes nothing for the other draws of its frame: a smooth
+// draw keeps its kernel, and its pixels are those it has alone.
+TEST(Phong, OtherDrawsKeepTheirKernelsAndBytes) {
+    ProceduralScene p;
+    p.segments = 24;
+    scene::Scene alone = scene::parse_scene(p.json(), ".");
+    const TimedRender a = render_scene(alone, {});
+    scene::Scene both = alone;
+    both.objects.insert(both.objects.begin(), both.objects[0]);  // drawn first, then overdrawn with less
+    both.objects[0].state.shade_model = ShadeModel::Phong;
+    both.objects[0].state.model = glm::translate(glm::mat4(1.0f), glm::vec3(1.6f, 0, -2));  // behind, partly hidden
+    const TimedRender b = render_scene(both, {});
+    ASSERT_EQ(a.stats.draw_kernels.size(), 1u);
+    ASSERT_EQ(b.stats.draw_kernels.size(), 2u);
+    EXPECT_EQ(b.stats.draw_kernels[1], a.stats.draw_kernels[0]);
+    EXPECT_NE(a.stats.draw_kernels[0].find("raster=smooth/depth_less_write/blend_none"), std::string::npos)
+        << a.stats.draw_kernels[0];
+    EXPECT_NE(b.stats.draw_kernels[0].find("raster=phong"), std::string::npos) << b.stats.draw_kernels[0];
+    // Wherever the smooth sphere drew alone (alpha 255), it is on top in both.
+    std::size_t same = 0, covered = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+        if (a.rgba[i + 3] != 0) {
+            ++covered;
+            same += a.rgba[i] == b.rgba[i] && a.rgba[i + 1] == b.rgba[i + 1] && a.rgba[i + 2] == b.rgba[i + 2];
+        }
+    EXPECT_GT(covered, 5000u);
+    EXPECT_EQ(same, covered);
+    EXPECT_NE(a.rgba, b.rgba);  // the Phong sphere shows around it
 }
 
 // Without lighting there is nothing to light per pixel: a Phong draw is a
