@@ -6,6 +6,10 @@
 //   fill/large_blend    the same layers alpha-blended (no depth writes)
 //   fill/small_2px      one screen-filling grid of 2x2-pixel cells: triangles of 2 pixels
 //   fill/small_8px      4x4-pixel cells: triangles of 8 pixels
+//   fill/large_bilinear the large_opaque layers textured (256x256 RGBA,
+//                       modulate), magnified: bilinear
+//   fill/large_trilinear the same minified (s, t up to 16: lambda about 1.9),
+//                       linear_mipmap_linear: two levels, 8 texels per pixel
 //
 // Counters: pixels/s (fragments that passed coverage and depth), tris/s.
 // Argument: worker threads.
@@ -14,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +31,8 @@ constexpr int kWidth = 1920, kHeight = 1080;
 struct Geometry {
     std::vector<glm::vec4> positions, colors;
     std::vector<std::uint32_t> indices;
+    std::vector<glm::vec2> texcoords;
+    std::shared_ptr<const Texture> texture;  // a stable address for the draws
     std::vector<Draw> draws;
 };
 
@@ -42,6 +49,7 @@ Mesh mesh_of(const Geometry& g, std::size_t first_index, std::size_t count) {
     m.vertex_count = g.positions.size();
     m.indices = g.indices.data() + first_index;
     m.index_count = count;
+    m.texcoords = g.texcoords.empty() ? nullptr : g.texcoords.data();
     return m;
 }
 
@@ -65,6 +73,37 @@ Geometry layers(bool blend) {
             s.depth_write = false;
         }
         g.draws.push_back({mesh_of(g, std::size_t(6 * l), 6), s});
+    }
+    return g;
+}
+
+// 256x256 RGBA of smooth gradients and a fine checker: every level differs.
+std::shared_ptr<const Texture> bench_texture() {
+    const int n = 256;
+    std::vector<std::uint8_t> px(std::size_t(n) * n * 4);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            std::uint8_t* p = px.data() + (std::size_t(y) * n + x) * 4;
+            const bool check = ((x >> 2) + (y >> 2)) & 1;
+            p[0] = std::uint8_t(x);
+            p[1] = std::uint8_t(y);
+            p[2] = check ? 230 : 40;
+            p[3] = 255;
+        }
+    return std::make_shared<const Texture>(n, n, px.data());
+}
+
+// The large_opaque layers, textured with texture coordinates 0..repeats.
+Geometry textured_layers(TextureFilter min_filter, float repeats) {
+    Geometry g = layers(false);
+    g.texture = bench_texture();
+    for (const glm::vec4& p : g.positions) g.texcoords.emplace_back((p.x + 1.0f) * 0.5f * repeats, (p.y + 1.0f) * 0.5f * repeats);
+    for (std::size_t l = 0; l < g.draws.size(); ++l) {
+        g.draws[l].mesh = mesh_of(g, 6 * l, 6);
+        TextureUnit& u = g.draws[l].state.texture_unit;
+        u.texture = g.texture.get();
+        u.min_filter = min_filter;
+        u.mag_filter = TextureFilter::Linear;
     }
     return g;
 }
@@ -119,7 +158,9 @@ int main(int argc, char** argv) {
     const Case cases[] = {{"large_opaque", [] { return layers(false); }},
                           {"large_blend", [] { return layers(true); }},
                           {"small_2px", [] { return tiny(2); }},
-                          {"small_8px", [] { return tiny(4); }}};
+                          {"small_8px", [] { return tiny(4); }},
+                          {"large_bilinear", [] { return textured_layers(TextureFilter::Linear, 4.0f); }},
+                          {"large_trilinear", [] { return textured_layers(TextureFilter::LinearMipmapLinear, 16.0f); }}};
     for (const Case& c : cases)
         benchmark::RegisterBenchmark((std::string("fill/") + c.name).c_str(), BM_Fill, c.make)
             ->Arg(1)

@@ -167,12 +167,14 @@ def make(results_dir, root):
     out += table(["case", "triangles", "M triangles/s"], rows)
 
     out += ["", "**Fill rate** (public API, 1920x1080, unlit smooth colors, M pixels/s; M triangles/s for "
-            "small triangles)", ""]
+            "small triangles; textured: a 256x256 RGBA texture, modulate)", ""]
     rows = []
     for key, title in [("large_opaque", "12 full-screen layers, depth test"),
                        ("large_blend", "12 full-screen layers, alpha blend"),
                        ("small_2px", "2-pixel triangles (2x2 grid cells)"),
-                       ("small_8px", "8-pixel triangles (4x4 grid cells)")]:
+                       ("small_8px", "8-pixel triangles (4x4 grid cells)"),
+                       ("large_bilinear", "12 full-screen layers, depth test, textured: bilinear, magnified"),
+                       ("large_trilinear", "12 full-screen layers, depth test, textured: trilinear, minified")]:
         row = [title]
         for t in (1, 2):
             b = by_prefix(fill, f"fill/{key}/threads:{t}")

@@ -49,8 +49,27 @@ const fs::path kSceneDir = fs::path(TESSERA_TEST_DATA_DIR) / "conformance";
 // pixels still holds for them. Measured values are in the README.
 double min_psnr_for(const std::string& scene) {
     if (scene.rfind("lines_width1_", 0) == 0 || scene.rfind("points_lines_clipped_", 0) == 0) return 38.0;
+    if (scene.rfind("texture_minify_", 0) == 0) return 44.0;
     return kMinPsnr;
 }
+
+// The bar on the fraction of pixels off by more than 1/255. Minified
+// high-contrast textures on a receding plane take a looser one, with a
+// bar on pixels off by more than 8/255 instead (kMaxFractionOver8Minify):
+// - *_MIPMAP_LINEAR: llvmpipe takes lambda from a piecewise-linear log2
+//   (lp_build_fast_log2, up to 0.086 off), tessera from an exact one; the
+//   level blend then differs by a few 1/255 wherever two levels differ
+//   (emulating llvmpipe's log2 in tessera, as an experiment, removed these
+//   differences: 60 to 1 pixels on model_spot_textured_trilinear);
+// - a minified bilinear sample changes by up to the texel contrast per
+//   texel, so the 1/512-pixel snapping of the vertices that tessera's
+//   attribute planes are built on (llvmpipe builds them on the unsnapped
+//   positions) moves it by a few 1/255.
+double max_fraction_over_1_for(const std::string& scene) {
+    if (scene.rfind("texture_minify_", 0) == 0) return 0.06;
+    return kMaxFractionOver1;
+}
+constexpr double kMaxFractionOver8Minify = 0.0005;  // 0.05% of pixels
 
 std::vector<std::string> scene_names() {
     std::vector<std::string> names;
@@ -146,7 +165,10 @@ TEST_P(Conformance, MatchesLlvmpipe) {
 
     const ImageDiff d = compare_rgba8(ours, ref, w, h);
     const double min_psnr = min_psnr_for(name);
-    const bool pass = d.fraction_over_1() <= kMaxFractionOver1 && d.psnr >= min_psnr;
+    const double max_over_1 = max_fraction_over_1_for(name);
+    const double max_over_8 = max_over_1 > kMaxFractionOver1 ? kMaxFractionOver8Minify : 1.0;
+    const double fraction_over_8 = d.fraction_over_8();
+    const bool pass = d.fraction_over_1() <= max_over_1 && fraction_over_8 <= max_over_8 && d.psnr >= min_psnr;
     std::printf("%s (%s): %s; tessera drew %llu of %llu triangles\n", name.c_str(), to_string(simd),
                 d.summary().c_str(),
                 static_cast<unsigned long long>(stats.triangles_drawn),
@@ -168,7 +190,8 @@ TEST_P(Conformance, MatchesLlvmpipe) {
         std::printf("images written to %s/%s.{tessera,diff}.png and %s.llvmpipe.png\n", out.c_str(), stem.c_str(),
                     name.c_str());
     }
-    EXPECT_LE(d.fraction_over_1(), kMaxFractionOver1) << d.summary();
+    EXPECT_LE(d.fraction_over_1(), max_over_1) << d.summary();
+    EXPECT_LE(fraction_over_8, max_over_8) << d.summary();
     EXPECT_GE(d.psnr, min_psnr) << d.summary();
     // A scene that draws (almost) nothing proves nothing.
     EXPECT_GE(drawn_fraction(ref, scene), 0.05) << "the reference image is mostly clear color";

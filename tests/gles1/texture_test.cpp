@@ -127,4 +127,74 @@ TEST_F(Gles1Texture, ParameterAndEnvErrors) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// A 4x4 texture with the default min filter (GL_NEAREST_MIPMAP_LINEAR)
+// needs levels 1 and 2: without them it is incomplete and the quad is drawn
+// as if texturing were off (white), even where it is magnified.
+TEST_F(Gles1Texture, IncompleteMipmappedTextureDrawsUntextured) {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    glEnable(GL_TEXTURE_2D);  // default min filter: GL_NEAREST_MIPMAP_LINEAR, levels 1, 2 missing
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 3), (std::array<int, 4>{255, 255, 255, 255}));
+    // The missing levels, uploaded: complete, red (all levels are red).
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    glTexImage2D(GL_TEXTURE_2D, 2, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 3), (std::array<int, 4>{200, 0, 0, 255}));
+    // A level of the wrong size makes it incomplete again.
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, kRed4x4);
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 3), (std::array<int, 4>{255, 255, 255, 255}));
+    // A non-mipmapped min filter needs level 0 only.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 3), (std::array<int, 4>{200, 0, 0, 255}));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// GL_GENERATE_MIPMAP makes the levels from level 0 (tessera's box filter):
+// a 2x2 checker minified to its 1x1 level is the mean color.
+TEST_F(Gles1Texture, GenerateMipmapMakesTheLevels) {
+    const std::uint8_t checker[16] = {255, 0, 0, 255, 0, 0, 255, 255, 0, 0, 255, 255, 255, 0, 0, 255};
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker);
+    glEnable(GL_TEXTURE_2D);
+    // 2 texels over 8 pixels is magnification: shrink the quad to 1 pixel
+    // per 2 texels by texture coordinates 0..8 (repeat).
+    static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    static const GLfloat st[] = {0, 0, 8, 0, 8, 8, 0, 8};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, quad);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, st);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glFinish();
+    EXPECT_EQ(pixel(2, 5), (std::array<int, 4>{128, 0, 128, 255}));  // (255 + 0 + 0 + 255) / 4, rounded
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// An RGB texture has no alpha: GL_REPLACE takes its color and keeps the
+// fragment's alpha. Rows are padded to GL_UNPACK_ALIGNMENT (4 by default).
+TEST_F(Gles1Texture, RgbReplaceKeepsFragmentAlphaAndRowsAreAligned) {
+    // 1x2 RGB: each row is 3 bytes, padded to 4.
+    const std::uint8_t rgb[8] = {10, 20, 30, 0xEE, 40, 50, 60, 0xEE};
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glColor4f(1, 1, 1, 0.5f);
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 1), (std::array<int, 4>{10, 20, 30, 128}));  // t < 1/2: row 0
+    EXPECT_EQ(pixel(3, 6), (std::array<int, 4>{40, 50, 60, 128}));  // row 1, read past the padding
+    // GL_TEXTURE_2D off: untextured.
+    glDisable(GL_TEXTURE_2D);
+    draw_textured_quad();
+    EXPECT_EQ(pixel(3, 6), (std::array<int, 4>{255, 255, 255, 128}));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 }  // namespace

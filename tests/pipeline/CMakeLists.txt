@@ -11,3 +11,4 @@ if(TARGET tessera-dump)
 endif()
 # DeviceOptions' speed knobs that move pixels: affine interpolation, 4-bit subpixels.
 tessera_test(tessera_speed_knobs_test SOURCES speed_knobs_test.cpp LIBS tessera_engine)
+tessera_test(tessera_texture_draw_test SOURCES texture_draw_test.cpp LIBS tessera_engine)

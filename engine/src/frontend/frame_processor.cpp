@@ -162,7 +162,10 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         w->uniforms.fast_rsqrt = knobs_.fast_rsqrt;
         w->uniforms.fast_pow = knobs_.fast_pow;
         if (w->uniforms.phong) w->setup.phong = &w->uniforms;  // the raster lights per pixel
-        w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors};
+        w->input = VertexInput{draw.mesh.positions, draw.mesh.normals, draw.mesh.colors, draw.mesh.texcoords};
+        if (draw.state.texture_unit.texture)
+            w->setup.sampler = new (arena_.allocate_array<SamplerUniforms>(1))
+                SamplerUniforms(make_sampler_uniforms(draw.state.texture_unit));
         allocate_outputs(arena_, lit_state(draw), draw.mesh.vertex_count, w->verts);
         block_total += vertex_blocks(*w);
         if (kernel_names) {
@@ -188,6 +191,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
             const std::size_t first = std::size_t(blocks[i].block) * kVerticesPerBlock;
             const std::size_t count = std::min(kVerticesPerBlock, w.verts.count - first);
             kernels.shade_vertices(w.uniforms, w.input, first, count, w.verts);
+            write_texcoords(w.input, first, count, w.verts);
             window_vertices(w.window, first, count, w.verts);  // while the block is in cache
         }
     });

@@ -1,7 +1,7 @@
 // Per-pixel work of the tile kernels (pipeline.md 6): depth test, perspective-
 // correct color (or per-pixel lighting), the per-pixel stages (each in its
-// own header: Phong, fog, alpha test), blending and the RGBA8 store of one
-// row of an 8x8 block.
+// own header: Phong, texture, fog, alpha test), blending and the RGBA8 store
+// of one row of an 8x8 block.
 // Include ONLY from *.isa.cpp files (it uses TESSERA_ISA_NS's Lanes).
 #pragma once
 
@@ -9,6 +9,7 @@
 #include "raster/pixel_fog.h"
 #include "raster/pixel_lanes.h"
 #include "raster/pixel_phong.h"
+#include "raster/pixel_texture.h"
 #include "raster/pixel_varyings.h"
 #include "raster/raster_kernels.h"
 #include "setup/raster_limits.h"
@@ -50,19 +51,24 @@ struct State {
             return true;
         else return ps.depth_write;
     }
-    // Phong kernels read fog and alpha test at run time.
+    // Phong and textured kernels read fog and the alpha test at run time.
     static bool fog(const PixelState& ps) {
-        if constexpr (V.generic || V.phong) return ps.fog.enabled;
+        if constexpr (V.generic || V.phong || V.texture) return ps.fog.enabled;
         else return V.fog;
     }
     static bool alpha_test(const PixelState& ps) {
-        if constexpr (V.generic || V.phong) return ps.alpha_test.enabled;
+        if constexpr (V.generic || V.phong || V.texture) return ps.alpha_test.enabled;
         else return V.alpha_test;
+    }
+    // Phong kernels read texturing at run time too.
+    static bool texture(const PixelState& ps) {
+        if constexpr (V.generic || V.phong) return ps.texture.sampler != nullptr;
+        else return V.texture;
     }
     // The draw has varyings (compile-time false for kernels of no stage that reads them).
     static bool varyings(const PixelState& ps) {
         if constexpr (V.generic) return ps.varying_count > 0;
-        else return V.fog || V.phong;
+        else return V.fog || V.phong || V.texture;
     }
     // Per-pixel lighting (compile-time false outside the Phong and generic kernels).
     static bool phong(const PixelState& ps) {
@@ -70,13 +76,6 @@ struct State {
         else return V.phong;
     }
 };
-
-// (v + fdy * r) + fdx * c of plane k of a block (BlockPlanes): the in-block
-// step, the same at every level.
-inline Lanes::F plane_at(const BlockPlanes& b, int k, Lanes::F fr, Lanes::F fc) {
-    using L = Lanes;
-    return L::add(L::add(L::fsplat(b.v[k]), L::mul(L::fsplat(b.dy[k]), fr)), L::mul(L::fsplat(b.dx[k]), fc));
-}
 
 // x * y / 255 for 8-bit x, y, rounded: llvmpipe's lp_build_mul_norm for
 // 8-bit unorms, (t + (t >> 8) + 128) >> 8 with t = x * y.
@@ -136,6 +135,7 @@ template <KernelVariant V>
             for (int k = 0; k < 4; ++k) c[k] = L::clamp01(L::fsplat(bp.v[BlockPlanes::kColor + k]));
         }
         // The per-pixel stages, in OpenGL's order: texturing, fog, alpha test.
+        if (S::texture(ps)) apply_texture(ps.texture, bp, bvary, pv, r, o, c);
         if (S::fog(ps)) apply_fog(ps.fog, L::fabs(pv.at(ps.fog.slot)), c);
         L::I channel[4];
         // clamp(c, 0, 1) * 255 rounded to nearest even (pipeline.md 6).

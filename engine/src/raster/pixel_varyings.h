@@ -1,13 +1,22 @@
-// Per-pixel lane values of the varyings (vertex/shaded_vertices.h) for the
-// tile kernels, in the block-value scheme of triangle_record.h.
+// Per-pixel lane values of a block's planes (setup/block_planes.h) and of the
+// varyings (vertex/shaded_vertices.h) for the tile kernels, in the
+// block-value scheme of triangle_record.h.
 // Include ONLY from *.isa.cpp files (it uses TESSERA_ISA_NS's Lanes).
 #pragma once
 
 #include "raster/pixel_lanes.h"
+#include "setup/block_planes.h"
 #include "setup/triangle_record.h"
 #include "vertex/shaded_vertices.h"
 
 namespace tessera::detail::TESSERA_ISA_NS {
+
+// (v + fdy * r) + fdx * c of plane k of a block (BlockPlanes): the in-block
+// step, the same at every level.
+inline Lanes::F plane_at(const BlockPlanes& b, int k, Lanes::F fr, Lanes::F fc) {
+    using L = Lanes;
+    return L::add(L::add(L::fsplat(b.v[k]), L::mul(L::fsplat(b.dy[k]), fr)), L::mul(L::fsplat(b.dx[k]), fc));
+}
 
 // The varyings' planes (value * q) inside one 8x8 block, as BlockPlanes holds
 // the others: float value at the block's first pixel (evaluated in double),

@@ -22,6 +22,11 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
         ps.fog.end = d.fog.end;
         ps.fog.slot = d.varyings.slot[kVaryingFogDepth];
     }
+    if (d.sampler) {
+        ps.texture.sampler = d.sampler;
+        ps.texture.slot_s = d.varyings.slot[kVaryingTexS];
+        ps.texture.slot_t = d.varyings.slot[kVaryingTexT];
+    }
     if (d.alpha_test.enabled) {
         ps.alpha_test.enabled = true;
         ps.alpha_test.func = d.alpha_test.func;
@@ -48,11 +53,12 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
     if (ps.phong.uniforms) {
         v.phong = true;
         v.perspective = true;  // varyings divide by q anyway (q = 1 with affine interpolation)
-        v.fog = v.alpha_test = false;  // read at run time
+        v.fog = v.alpha_test = false;  // read at run time, and texturing too
         v.depth = DepthVariant::Runtime;
         return v;
     }
-    if (v.fog || v.alpha_test) v.depth = DepthVariant::Runtime;
+    v.texture = ps.texture.sampler != nullptr;
+    if (v.fog || v.alpha_test || v.texture) v.depth = DepthVariant::Runtime;
     else if (!ps.depth_test) v.depth = DepthVariant::Off;
     else if (ps.depth_write && ps.depth_func == CompareFunc::Less) v.depth = DepthVariant::LessWrite;
     else if (ps.depth_write && ps.depth_func == CompareFunc::LEqual) v.depth = DepthVariant::LEqualWrite;
@@ -78,6 +84,7 @@ std::string raster_kernel_name(const PixelState& ps, bool generic) {
         case BlendMode::Alpha: s += "/blend_alpha"; break;
         case BlendMode::Add: s += "/blend_add"; break;
     }
+    if (v.texture || (v.phong && ps.texture.sampler)) s += "/texture";
     if (v.fog || (v.phong && ps.fog.enabled)) {
         switch (ps.fog.mode) {
             case FogMode::Linear: s += "/fog_linear"; break;

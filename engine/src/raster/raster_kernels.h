@@ -45,6 +45,12 @@ struct PixelPhong {
     int slot = -1;  // varying slot of kVaryingNormalX; normal y, z and P x, y, z follow
 };
 
+// Texturing of a draw's fragments (raster/pixel_texture.h).
+struct PixelTexture {
+    const SamplerUniforms* sampler = nullptr;  // null: off (DrawSetup::sampler)
+    int slot_s = -1, slot_t = -1;              // varying slots of kVaryingTexS/T
+};
+
 // What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
@@ -54,6 +60,7 @@ struct PixelState {
     CompareFunc depth_func = CompareFunc::Less;
     BlendMode blend = BlendMode::None;
     int varying_count = 0;  // varying planes per record (DrawSetup::varyings)
+    PixelTexture texture;
     PixelFog fog;
     PixelAlphaTest alpha_test;
     PixelPhong phong;
@@ -63,10 +70,12 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
 
 // The state a kernel is compiled for (its template argument). The depth
 // variants cover the common cases; others read func and mask at run time.
-// Per-pixel stages (fog, alpha test) are compiled in only when on; to keep
-// the number of kernels down, kernels with any of them read the depth state
-// at run time (DepthVariant::Runtime), and the fog mode is a run-time
-// switch per row.
+// Per-pixel stages (texture, fog, alpha test) are compiled in only when on;
+// to keep the number of kernels down, kernels with any of them read the
+// depth state at run time (DepthVariant::Runtime), the fog mode is a
+// run-time switch per row, and textured kernels (whose sampling dominates)
+// read fog and alpha test at run time too; the sampler itself is one
+// function per instruction set that switches on filters and environment.
 // `generic` reads everything from PixelState at run time
 // (DeviceOptions::generic_kernels). Phong kernels specialize only the blend
 // mode: depth, fog and alpha test are read at run time (the per-pixel
@@ -81,11 +90,13 @@ struct KernelVariant {
     bool fog = false;
     bool alpha_test = false;
     bool phong = false;  // per-pixel lighting (smooth, perspective, DepthVariant::Runtime)
+    bool texture = false;
 };
 
 KernelVariant kernel_variant(const PixelState& ps, bool generic);
 // "raster=smooth/depth_less_write/blend_none" (smooth_affine, flat, phong), with
-// "/fog_linear" (or _exp, _exp2) and "/alpha_test" when on, or "raster=generic".
+// "/texture", "/fog_linear" (or _exp, _exp2) and "/alpha_test" when on, or
+// "raster=generic".
 std::string raster_kernel_name(const PixelState& ps, bool generic);
 
 // The pixels of one tile: [x0, x1) x [y0, y1), rows bottom first.

@@ -133,7 +133,7 @@ template <KernelVariant V>
 std::uint64_t shade_block_any(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
                               const TileTarget& tt, int bx, int by, std::uint64_t mask, bool back_face = false) {
     if constexpr (!V.generic && V.smooth && !V.phong) {
-        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth, V.fog, V.alpha_test};
+        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth, V.fog, V.alpha_test, false, V.texture};
         if (constant_color(bp)) return shade_block<kFlat>(bp, bvary, ps, tt, bx, by, mask, false);
     }
     return shade_block<V>(bp, bvary, ps, tt, bx, by, mask, back_face);
@@ -276,12 +276,16 @@ std::uint64_t draw_triangles(const ChunkRecords& records, const std::uint64_t* e
     return written;
 }
 
-// The per-pixel stages (fog, alpha test): only with run-time depth state.
+// The per-pixel stages (texture, fog, alpha test): only with run-time
+// depth state; textured kernels also read fog and alpha test at run time.
 template <bool Smooth, bool Perspective, BlendMode Blend>
 DrawTrianglesFn select_stages(const KernelVariant& v) {
     constexpr auto variant = [](bool fog, bool alpha_test) {
         return KernelVariant{false, Smooth, Perspective, Blend, DepthVariant::Runtime, fog, alpha_test};
     };
+    if (v.texture)
+        return &draw_triangles<KernelVariant{false, Smooth, Perspective, Blend, DepthVariant::Runtime, false, false,
+                                             false, true}>;
     if (v.fog && v.alpha_test) return &draw_triangles<variant(true, true)>;
     if (v.fog) return &draw_triangles<variant(true, false)>;
     return &draw_triangles<variant(false, true)>;
@@ -289,7 +293,7 @@ DrawTrianglesFn select_stages(const KernelVariant& v) {
 
 template <bool Smooth, bool Perspective, BlendMode Blend>
 DrawTrianglesFn select_depth(const KernelVariant& v) {
-    if (v.fog || v.alpha_test) return select_stages<Smooth, Perspective, Blend>(v);
+    if (v.fog || v.alpha_test || v.texture) return select_stages<Smooth, Perspective, Blend>(v);
     constexpr auto variant = [](DepthVariant depth) {
         return KernelVariant{false, Smooth, Perspective, Blend, depth};
     };

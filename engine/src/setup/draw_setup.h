@@ -4,6 +4,7 @@
 #pragma once
 
 #include "setup/assembly.h"
+#include "texture/sampler_uniforms.h"
 #include "vertex/shaded_vertices.h"
 
 #include <tessera/state.h>
@@ -47,6 +48,9 @@ struct DrawSetup {
     AlphaTest alpha_test;
     Scissor scissor;         // validated: width, height >= 0
     int point_size = 1, line_width = 1;  // whole pixels (point_line_setup.h)
+    // Texturing: null when off, else made once per draw (in the frame
+    // arena) from DrawState::texture_unit; s, t are varyings.
+    const SamplerUniforms* sampler = nullptr;
 };
 
 }  // namespace tessera::detail

@@ -69,7 +69,7 @@ inline bool needs_lambda(const SamplerUniforms& u) { return u.mipmapped || u.fil
 namespace texture_impl {
 
 template <class V>
-void unpack(typename V::int_type texel, V out[4]) {
+[[gnu::always_inline]] inline void unpack(typename V::int_type texel, V out[4]) {
     using I = typename V::int_type;
     out[0] = to_float(texel & I(255));
     out[1] = to_float(shr_logical(texel, 8) & I(255));
@@ -79,7 +79,7 @@ void unpack(typename V::int_type texel, V out[4]) {
 
 // Texel index of a nearest sample along one direction of a level of size n.
 template <class V>
-typename V::int_type nearest_index(V s, V fn, typename V::int_type n, TextureWrap wrap) {
+[[gnu::always_inline]] inline typename V::int_type nearest_index(V s, V fn, typename V::int_type n, TextureWrap wrap) {
     using I = typename V::int_type;
     I i;
     if (wrap == TextureWrap::Repeat) {
@@ -95,7 +95,7 @@ typename V::int_type nearest_index(V s, V fn, typename V::int_type n, TextureWra
 // a linear sample; `offset` is 0.5 for linear lanes, 0 for nearest lanes of
 // a mixed sample (whose weight the caller zeroes: then i0 is the nearest texel).
 template <class V>
-void linear_indices(V s, V fn, typename V::int_type n, TextureWrap wrap, V offset, typename V::int_type& i0,
+[[gnu::always_inline]] inline void linear_indices(V s, V fn, typename V::int_type n, TextureWrap wrap, V offset, typename V::int_type& i0,
                     typename V::int_type& i1, V& weight) {
     using I = typename V::int_type;
     V x;
@@ -115,18 +115,29 @@ void linear_indices(V s, V fn, typename V::int_type n, TextureWrap wrap, V offse
 }
 
 template <class V>
-V lerp(V a, V b, V w) {
+[[gnu::always_inline]] inline V lerp(V a, V b, V w) {
     return a + w * (b - a);
 }
 
 // Samples level `level` (per lane) at (s, t): out in 0..255 per channel.
 // `linear` (per lane) chooses bilinear over nearest when filters is Mixed.
-template <TexelFilters Filters, class V>
-void sample_level(const SamplerUniforms& u, typename V::int_type level, V s, V t, typename V::mask_type linear,
-                  V out[4]) {
+// Level0: every lane samples level 0 (no mipmaps, or all magnified), so
+// the level's size and offset are constants instead of three gathers.
+template <TexelFilters Filters, bool Level0 = false, class V>
+[[gnu::always_inline]] inline void sample_level(const SamplerUniforms& u, typename V::int_type level, V s, V t,
+                                                typename V::mask_type linear, V out[4]) {
     using I = typename V::int_type;
-    const I w = gather(u.level_width, level), h = gather(u.level_height, level);
-    const I base = gather(u.level_offset, level);
+    I w, h, base;
+    if constexpr (Level0) {
+        (void)level;
+        w = I(u.level_width[0]);
+        h = I(u.level_height[0]);
+        base = I(0);
+    } else {
+        w = gather(u.level_width, level);
+        h = gather(u.level_height, level);
+        base = gather(u.level_offset, level);
+    }
     const V fw = to_float(w), fh = to_float(h);
     if constexpr (Filters == TexelFilters::NearestOnly) {
         (void)linear;
@@ -154,7 +165,7 @@ void sample_level(const SamplerUniforms& u, typename V::int_type level, V s, V t
 }
 
 template <TexelFilters Filters, class V>
-void sample(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
+[[gnu::always_inline]] inline void sample(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
     using I = typename V::int_type;
     using M = typename V::mask_type;
     const M minified = cmp_gt(lambda, V(u.lambda_switch));  // NaN: magnified
@@ -162,7 +173,7 @@ void sample(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
                      : u.min_texel_linear                      ? minified
                                                                : ~minified;
     if (!u.mipmapped || none(minified)) {
-        sample_level<Filters>(u, I(0), s, t, linear, rgba);
+        sample_level<Filters, true>(u, I(0), s, t, linear, rgba);
     } else {
         const V lc = min(max(lambda, V(0.0f)), V(float(u.max_level)));
         I level;
@@ -194,7 +205,7 @@ void sample(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
 // The filtered texture color (RGBA in [0,1]) at (s, t) with level of
 // detail `lambda` (from quad_lambda; ignored unless needs_lambda(u)).
 template <class V>
-void sample_texture(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
+[[gnu::always_inline]] inline void sample_texture(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
     switch (u.filters) {
         case TexelFilters::NearestOnly: texture_impl::sample<TexelFilters::NearestOnly>(u, s, t, lambda, rgba); break;
         case TexelFilters::LinearOnly: texture_impl::sample<TexelFilters::LinearOnly>(u, s, t, lambda, rgba); break;
@@ -208,7 +219,7 @@ void sample_texture(const SamplerUniforms& u, V s, V t, V lambda, V rgba[4]) {
 // by the result. Mixes are written as lerps, as Mesa's fixed-function
 // shaders write them.
 template <class V>
-void apply_texture_env(const SamplerUniforms& u, const V tex[4], V color[4]) {
+[[gnu::always_inline]] inline void apply_texture_env(const SamplerUniforms& u, const V tex[4], V color[4]) {
     V out[4];
     switch (u.env) {
         case TextureEnv::Modulate:

@@ -9,7 +9,19 @@ std::uint32_t varying_kinds_of(const DrawState& state) {
         for (VaryingKind k : {kVaryingNormalX, kVaryingNormalY, kVaryingNormalZ, kVaryingEyeX, kVaryingEyeY,
                               kVaryingEyeZ})
             kinds |= 1u << k;
+    if (state.texture_unit.texture) kinds |= (1u << kVaryingTexS) | (1u << kVaryingTexT);
     return kinds;
+}
+
+void write_texcoords(const VertexInput& in, std::size_t first, std::size_t count, ShadedVertices& out) {
+    const VaryingLayout& l = out.varyings;
+    if (!l.has(kVaryingTexS) || !in.texcoords) return;
+    float* s = out.varying[l.slot[kVaryingTexS]];
+    float* t = out.varying[l.slot[kVaryingTexT]];
+    for (std::size_t i = first; i < first + count; ++i) {
+        s[i] = in.texcoords[i].x;
+        t[i] = in.texcoords[i].y;
+    }
 }
 
 }  // namespace tessera::detail

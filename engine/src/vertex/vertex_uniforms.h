@@ -104,6 +104,7 @@ struct VertexInput {
     const glm::vec4* positions = nullptr;
     const glm::vec3* normals = nullptr;  // null: (0,0,1)
     const glm::vec4* colors = nullptr;   // null: current_color
+    const glm::vec2* texcoords = nullptr;  // textured draws: copied to varyings (vertex/varyings.h)
 };
 
 }  // namespace tessera::detail
