@@ -7,9 +7,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace {
@@ -252,6 +254,41 @@ TEST(TextureDraw, ExtremeCoordinatesStayFiniteAndAgreeAcrossLevels) {
                 EXPECT_EQ(render(frame, 32, 32, l), ref) << to_string(l) << " filter " << int(f);
             }
         }
+}
+
+// Per-pixel (Phong) lighting with a texture: where the lighting is the
+// same at every point (no lights, only the scene ambient), Phong and
+// Gouraud give the same textured bytes within 1/255, and --stats names a
+// Phong kernel that textures.
+TEST(TextureDraw, PhongKernelsTexture) {
+    const Texture tex = coordinate_texture();
+    Quad q;
+    q.positions = {glm::vec4(-1, -1, 0, 1), glm::vec4(1, -0.8f, 0.2f, 1.5f), glm::vec4(0.9f, 1, 0, 1),
+                   glm::vec4(-1, 0.7f, 0, 2)};
+    auto frame_with = [&](ShadeModel m) {
+        Draw d = q.draw(&tex);
+        d.state.lighting = true;
+        d.state.light_model.ambient = glm::vec4(0.6f, 0.5f, 0.4f, 1.0f);
+        d.state.front_material.ambient = glm::vec4(1.0f);
+        d.state.shade_model = m;
+        d.state.texture_unit.env = TextureEnv::Modulate;
+        d.state.texture_unit.mag_filter = TextureFilter::Linear;
+        Frame f;
+        f.draws.push_back(d);
+        return f;
+    };
+    FrameStats stats;
+    const auto phong = render(frame_with(ShadeModel::Phong), 48, 48, SimdLevel::Auto, &stats);
+    const auto gouraud = render(frame_with(ShadeModel::Smooth), 48, 48);
+    ASSERT_EQ(phong.size(), gouraud.size());
+    int worst = 0, textured = 0;
+    for (std::size_t i = 0; i < phong.size(); ++i) worst = std::max(worst, std::abs(int(phong[i]) - int(gouraud[i])));
+    for (std::size_t i = 0; i + 3 < phong.size(); i += 4) textured += phong[i] != phong[4] || phong[i + 1] != phong[5];
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(textured, 100);  // the texture shows: not one flat color
+    ASSERT_EQ(stats.draw_kernels.size(), 1u);
+    EXPECT_NE(stats.draw_kernels[0].find("raster=phong"), std::string::npos) << stats.draw_kernels[0];
+    EXPECT_NE(stats.draw_kernels[0].find("/texture"), std::string::npos) << stats.draw_kernels[0];
 }
 
 }  // namespace
