@@ -5,7 +5,8 @@
 //                                   apps/scenes per instruction set ("auto":
 //                                   the best the CPU has)
 //   specialization/<scene>/threads:N
-//                                   the vertex-bound scene lit by one
+//                                   the vertex-bound, fill-bound and
+//                                   real-mesh scenes, each lit by one
 //                                   directional diffuse-only light, frames
 //                                   with the kernels specialized for that
 //                                   state and with DeviceOptions::generic_kernels,
@@ -175,14 +176,14 @@ void register_all() {
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
     }
-    const std::string scene = "bench_vertex_bound.json";
-    benchmark::RegisterBenchmark(("specialization/" + scene).c_str(), BM_Specialization, scene)
-        ->Arg(1)
-        ->Arg(2)
-        ->ArgName("threads")
-        ->Iterations(5)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    for (const std::string scene : {"bench_vertex_bound.json", "bench_fill_bound.json", "bench_real_mesh.json"})
+        benchmark::RegisterBenchmark(("specialization/" + scene).c_str(), BM_Specialization, scene)
+            ->Arg(1)
+            ->Arg(2)
+            ->ArgName("threads")
+            ->Iterations(5)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
     struct KnobCase {
         const char* scene;
         const char* knob;

@@ -134,10 +134,11 @@ def make(results_dir, root):
         rows.append(row)
     out += table(["lighting"] + [n for _, n in ISAS] + ["variant"], rows)
 
-    out += ["", "**Specialization pays**: vertex kernels with a specialized variant vs `force_generic` (one "
-            "thread, M vertices/s), and whole frames of the vertex-bound scene lit by one directional "
+    out += ["", "**Specialization**: vertex kernels with a specialized variant vs `force_generic` (one "
+            "thread, M vertices/s), and whole frames of the standard scenes lit by one directional "
             "diffuse light with `DeviceOptions::generic_kernels` off and on (median ms per frame, frames "
-            "alternating)", ""]
+            "alternating; the generic raster kernel's run-time branches are uniform per draw and predicted, "
+            "and vertex shading is a small share of a frame, so whole frames barely move)", ""]
     rows = []
     for key, title in VERTEX_CONFIGS:
         for isa, isa_name in ISAS:
@@ -147,11 +148,13 @@ def make(results_dir, root):
                 rows.append([f"vertex kernel, {title}, {isa_name} (`{sp.get('label', '')}`)",
                              f"{sp['items_per_second'] / 1e6:.1f} M/s", f"{g['items_per_second'] / 1e6:.1f} M/s",
                              f"{sp['items_per_second'] / g['items_per_second']:.2f}x"])
-    for t in (1, 2):
-        b = by_prefix(frames, f"specialization/bench_vertex_bound.json/threads:{t}")
-        if b:
-            rows.append([f"frame, vertex-bound scene, 1 directional diffuse light, {t} thread{'s' if t > 1 else ''}",
-                         f"{b['specialized_ms']:.1f} ms", f"{b['generic_ms']:.1f} ms", f"{b['speedup']:.2f}x"])
+    for scene, scene_title in [("bench_vertex_bound.json", "vertex-bound"), ("bench_fill_bound.json", "fill-bound"),
+                               ("bench_real_mesh.json", "real-mesh")]:
+        for t in (1, 2):
+            b = by_prefix(frames, f"specialization/{scene}/threads:{t}")
+            if b:
+                rows.append([f"frame, {scene_title} scene, 1 directional diffuse light, {t} thread{'s' if t > 1 else ''}",
+                             f"{b['specialized_ms']:.1f} ms", f"{b['generic_ms']:.1f} ms", f"{b['speedup']:.2f}x"])
     out += table(["what", "specialized", "generic", "speed-up"], rows)
 
     out += ["", "**Triangle setup + binning**, one thread, per CPU second (internal `FrameBins`, chunks of "
