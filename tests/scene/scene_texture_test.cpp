@@ -40,6 +40,38 @@ TEST(SceneTexture, GrayAndRgbFillChannelsAsOpenGL) {
     EXPECT_EQ(textured_scene(dir, "rgb.png").objects[0].texture->image->texel(0, 0, 0), glm::u8vec4(1, 2, 3, 255));
 }
 
+// Other formats through OpenImageIO: float EXR and 16-bit TIFF values are
+// converted to 8 bits by clamping to [0, 1] and rounding (no color space
+// conversion: texels are taken as stored), JPEG within its loss.
+TEST(SceneTexture, ExrTiffAndJpegAreRead) {
+    TempDir dir;
+    // 2x1 RGB EXR (half floats), top row = the only row: 0.5, 2 (over 1), -1 (under 0); 0.25, 1, 0.
+    write_float_image(dir.path() / "t.exr", 2, 1, 3, {0.5f, 2.0f, -1.0f, 0.25f, 1.0f, 0.0f}, OIIO::TypeDesc::HALF);
+    const auto exr = textured_scene(dir, "t.exr");
+    EXPECT_EQ(exr.objects[0].texture->image->texel(0, 0, 0), glm::u8vec4(128, 255, 0, 255));
+    EXPECT_EQ(exr.objects[0].texture->image->texel(0, 1, 0), glm::u8vec4(64, 255, 0, 255));
+    // 1x2 RGBA 16-bit TIFF: the top row is t = 1.
+    write_float_image(dir.path() / "t.tif", 1, 2, 4, {0.2f, 0.4f, 0.6f, 1.0f, 1.0f, 0.0f, 0.0f, 0.5f},
+                      OIIO::TypeDesc::UINT16);
+    const auto tif = textured_scene(dir, "t.tif");
+    EXPECT_EQ(tif.objects[0].texture->image->texel(0, 0, 1), glm::u8vec4(51, 102, 153, 255));
+    EXPECT_EQ(tif.objects[0].texture->image->texel(0, 0, 0), glm::u8vec4(255, 0, 0, 128));
+    // An 8x8 flat-colored JPEG.
+    std::vector<std::uint8_t> flat(8 * 8 * 3);
+    for (std::size_t i = 0; i < flat.size(); i += 3) {
+        flat[i] = 200;
+        flat[i + 1] = 100;
+        flat[i + 2] = 50;
+    }
+    write_image(dir.path() / "t.jpg", 8, 8, 3, flat);
+    const auto jpg = textured_scene(dir, "t.jpg");
+    const glm::u8vec4 c = jpg.objects[0].texture->image->texel(0, 3, 4);
+    EXPECT_NEAR(c.r, 200, 3);
+    EXPECT_NEAR(c.g, 100, 3);
+    EXPECT_NEAR(c.b, 50, 3);
+    EXPECT_EQ(c.a, 255);
+}
+
 TEST(SceneTexture, UnreadableFileNamesPathAndFile) {
     TempDir dir;
     dir.write("bad.png", "not a png");

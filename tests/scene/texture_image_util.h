@@ -21,6 +21,16 @@ inline void write_image(const std::filesystem::path& path, int w, int h, int cha
         throw std::runtime_error("cannot write test image " + path.string());
 }
 
+// The same with float pixels (EXR, TIFF, ...): stored as `format`.
+inline void write_float_image(const std::filesystem::path& path, int w, int h, int channels,
+                              const std::vector<float>& top_down, OIIO::TypeDesc format) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::ImageSpec spec(w, h, channels, format);
+    if (!out || !out->open(path.string(), spec) ||
+        !out->write_image(OIIO::TypeDesc::FLOAT, top_down.data()) || !out->close())
+        throw std::runtime_error("cannot write test image " + path.string());
+}
+
 // A 2x2 RGBA PNG.
 inline void write_png_2x2(const std::filesystem::path& path) {
     write_image(path, 2, 2, 4, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128});
