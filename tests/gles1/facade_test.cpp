@@ -196,6 +196,9 @@ TEST_P(FacadeVsNative, IdenticalBytes) {
         if (!fs::exists(TESSERA_MODELS_DIR)) GTEST_SKIP() << "shared models missing: " << e.what();
         throw;
     }
+    for (const auto& o : scene.objects)
+        if (o.state.shade_model == tessera::ShadeModel::Phong)
+            GTEST_SKIP() << "per-pixel Phong shading is tessera's extension: glShadeModel has no such mode";
     tessera::Device device;
     tessera::Framebuffer native(scene.width, scene.height), facade(scene.width, scene.height);
     const tessera::Frame frame = scene.make_frame();

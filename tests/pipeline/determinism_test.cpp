@@ -76,7 +76,7 @@ TEST_P(Determinism, SimdLevelsWithinOneStep) {
 
 INSTANTIATE_TEST_SUITE_P(ExampleScenes, Determinism,
                          ::testing::Values("default.json", "spotlights.json", "two_sided.json",
-                                           "clip_plane.json", "bunny.json", "points_lines.json"),
+                                           "clip_plane.json", "bunny.json", "points_lines.json", "phong.json"),
                          [](const auto& param_info) {
                              std::string n = param_info.param;
                              return n.substr(0, n.find('.'));
