@@ -98,12 +98,14 @@ void print_stats(const Options& o, const tessera::Device& device, const tessera:
         "{\"frame_ms_median\": %.4f, \"frame_ms_min\": %.4f, \"frames\": %zu, \"threads\": %d, "
         "\"tile_size\": %d, \"simd\": \"%s\", \"triangles_in\": %llu, \"triangles_culled\": %llu, "
         "\"triangles_clipped\": %llu, \"triangles_dropped\": %llu, \"triangles_drawn\": %llu, "
-        "\"pixels_shaded\": %llu, \"draws_rejected\": %llu, \"draw_kernels\": [",
+        "\"pixels_shaded\": %llu, \"draws_rejected\": %llu, \"batches\": %llu, \"batch_bin_bytes_max\": %llu, "
+        "\"draw_kernels\": [",
         median(ms), *std::min_element(ms.begin(), ms.end()), ms.size(), device.threads(), device.tile_size(),
         tessera::to_string(device.simd()), (unsigned long long)s.triangles_in,
         (unsigned long long)s.triangles_culled, (unsigned long long)s.triangles_clipped,
         (unsigned long long)s.triangles_dropped, (unsigned long long)s.triangles_drawn,
-        (unsigned long long)s.pixels_shaded, (unsigned long long)s.draws_rejected);
+        (unsigned long long)s.pixels_shaded, (unsigned long long)s.draws_rejected, (unsigned long long)s.batches,
+        (unsigned long long)s.batch_bin_bytes_max);
     for (std::size_t i = 0; i < s.draw_kernels.size(); ++i)
         std::printf("%s\"%s\"", i ? ", " : "", s.draw_kernels[i].c_str());  // names hold no quotes
     std::printf("]}\n");

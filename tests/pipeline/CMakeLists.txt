@@ -1,6 +1,8 @@
 # End-to-end tests: the public API, determinism, the frame dumper.
 tessera_test(tessera_device_test SOURCES device_test.cpp LIBS tessera_engine LABELS threads)
 tessera_test(tessera_points_lines_test SOURCES points_lines_test.cpp LIBS tessera_engine)
+# Frames in batches (DeviceOptions::bin_budget_bytes): same bytes as one batch.
+tessera_test(tessera_batches_test SOURCES batches_test.cpp LIBS tessera_engine LABELS threads)
 tessera_test(tessera_determinism_test SOURCES determinism_test.cpp LIBS tessera_scene LABELS threads)
 tessera_test(tessera_fog_test SOURCES fog_test.cpp LIBS tessera_engine)
 tessera_test(tessera_alpha_scissor_test SOURCES alpha_scissor_test.cpp LIBS tessera_engine LABELS threads)

@@ -52,7 +52,7 @@ TEST(DumpCli, StatsPrintOneJsonObjectWithEveryCounter) {
     ASSERT_EQ(r.exit_code, 0) << r.out;
     for (const char* key : {"frame_ms_median", "frame_ms_min", "threads", "simd", "triangles_in", "triangles_culled",
                             "triangles_clipped", "triangles_dropped", "triangles_drawn", "pixels_shaded",
-                            "draws_rejected", "draw_kernels"})
+                            "draws_rejected", "batches", "batch_bin_bytes_max", "draw_kernels"})
         EXPECT_NE(r.out.find(std::string("\"") + key + "\""), std::string::npos) << key << " in " << r.out;
     EXPECT_NE(r.out.find("\"threads\": 2"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.front(), '{');

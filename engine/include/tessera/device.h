@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>
 #include <oneapi/tbb/task_arena.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -72,6 +73,14 @@ struct DeviceOptions {
     /// Optional caller-owned oneTBB arena: if set, workers run in it and
     /// `threads` is ignored. It must outlive the Device.
     tbb::task_arena* arena = nullptr;
+    /// Memory for the bins of one batch, in bytes (> 0). A frame is binned
+    /// in batches of consecutive triangles; while the workers rasterize one
+    /// batch, the next is shaded, set up and binned, so at most two batches
+    /// of bins are alive (README "Memory"). A batch closes once its bins
+    /// reach this size (it can exceed it by the misestimate of its last
+    /// step, at least one chunk of 2048 triangles); images do not depend on
+    /// it. Smaller budgets cap memory, larger ones cost less per frame.
+    std::size_t bin_budget_bytes = std::size_t(32) << 20;
 };
 
 struct Draw {
@@ -99,6 +108,8 @@ struct FrameStats {
     std::uint64_t triangles_drawn = 0;    ///< set up and binned
     std::uint64_t pixels_shaded = 0;      ///< fragments that passed coverage and depth
     std::uint64_t draws_rejected = 0;     ///< whole draws skipped: bounding box outside the frustum or the scissor
+    std::uint64_t batches = 0;            ///< batches the frame was binned in (DeviceOptions::bin_budget_bytes)
+    std::uint64_t batch_bin_bytes_max = 0;  ///< bytes of bins of the largest batch
     /// One line per draw, in order: the kernel variants it ran (vertex and
     /// raster), or why it was skipped. Filled only when stats are requested.
     std::vector<std::string> draw_kernels;

@@ -127,6 +127,13 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     group_by_tile(ch, std::size_t(im.tiles_x) * std::size_t(im.tiles_y));
 }
 
+std::size_t FrameBins::chunk_bytes(std::size_t chunk) const {
+    const BinChunk& ch = *impl_->chunk_pool[chunk];
+    const std::size_t nv = ch.draw ? std::size_t(ch.draw->varyings.count) : 0;
+    return ch.record_count * (sizeof(TriangleRecord) + nv * sizeof(AttributePlane)) +
+           ch.blocks.size() * sizeof(BlockRecord) + (ch.entries.size() + ch.unsorted.size()) * sizeof(std::uint64_t);
+}
+
 void FrameBins::Impl::finalize() {
     std::lock_guard<std::mutex> lock(finalize_mutex);
     if (finalized.load(std::memory_order_relaxed)) return;

@@ -60,6 +60,7 @@ int checked_tile_size(int t) {
 DeviceOptions effective_options(DeviceOptions o) {
     if (o.subpixel_bits != 4 && o.subpixel_bits != 8)
         throw Error("DeviceOptions.subpixel_bits = " + std::to_string(o.subpixel_bits) + ": must be 4 or 8");
+    if (o.bin_budget_bytes == 0) throw Error("DeviceOptions.bin_budget_bytes = 0: must be at least 1 byte");
     if (o.precise_reference) {
         o.simd = SimdLevel::Scalar;
         o.threads = 1;

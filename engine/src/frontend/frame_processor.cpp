@@ -11,6 +11,7 @@
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_invoke.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -29,21 +30,33 @@ constexpr std::size_t kVerticesPerBlock = 1024;
 constexpr std::size_t kTrianglesPerChunk = 2048;
 static_assert(kVerticesPerBlock % kVertexPad == 0);
 
+// Bins of a drawn one-block triangle (BlockRecord and its two entries): the
+// least a batch step expects per triangle, so a frame of culled triangles
+// does not make the next step's estimate zero.
+constexpr double kMinBinBytesPerTriangle = 112.0;
+// First guess before anything was measured: a 288-byte record in two tiles.
+constexpr double kInitialBinBytesPerTriangle = 320.0;
+
 struct DrawWork {
+    const Draw* draw = nullptr;
     ShadedVertices verts;
     DrawSetup setup;
     VertexInput input;
     VertexUniforms uniforms;
     WindowParams window;
-    std::size_t first_chunk = 0;
     std::size_t chunk_count = 0;
     std::size_t triangles = 0;
+    int vertex_arena = -1;  // which of FrameProcessor::vertex_arenas_ holds verts; -1: not shaded
     bool rejected = false;  // bounding box outside the view volume: not shaded, not set up
 };
 
-std::size_t vertex_blocks(const DrawWork& w) {
-    return w.rejected ? 0 : (w.verts.count + kVerticesPerBlock - 1) / kVerticesPerBlock;
-}
+// Chunk `index` of draw `draw`: its triangles [index, index + 1) * kTrianglesPerChunk.
+struct ChunkRef {
+    std::uint32_t draw;
+    std::uint32_t index;
+};
+
+std::size_t vertex_blocks(const DrawWork& w) { return (w.verts.count + kVerticesPerBlock - 1) / kVerticesPerBlock; }
 
 float* alloc_floats(Arena& arena, std::size_t n) { return arena.allocate_array<float>(n); }
 
@@ -108,8 +121,29 @@ void add(FrameStats& into, const FrameStats& s) {
 
 }  // namespace
 
+struct FrameProcessor::FrameWork {
+    Framebuffer* target = nullptr;
+    TargetInfo target_info;
+    VertexKernels kernels;
+    WindowVerticesFn window_vertices = nullptr;
+    DrawWork* work = nullptr;
+    ChunkRef* chunks = nullptr;  // every chunk of the frame, in submission order
+    std::size_t chunk_total = 0;
+    std::size_t next_chunk = 0;  // first chunk not yet set up
+    ClearState first_clear;      // the frame's clear, for its first batch
+    ClearState later_clear;      // no clear
+    std::uint64_t batches = 0;
+    std::uint64_t batch_bin_bytes_max = 0;
+
+    std::size_t chunk_triangles(std::size_t c) const {
+        const std::size_t begin = std::size_t(chunks[c].index) * kTrianglesPerChunk;
+        return std::min(kTrianglesPerChunk, work[chunks[c].draw].triangles - begin);
+    }
+};
+
 FrameProcessor::FrameProcessor(SimdLevel level, int tile_size, const DeviceOptions& options)
-    : level_(level), tile_size_(tile_size), generic_kernels_(options.generic_kernels), knobs_(options) {
+    : level_(level), tile_size_(tile_size), generic_kernels_(options.generic_kernels), knobs_(options),
+      bin_bytes_per_triangle_(kInitialBinBytesPerTriangle) {
     knobs_.arena = nullptr;  // not ours to keep
 }
 
@@ -125,18 +159,20 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     const std::size_t slots = std::size_t(tbb::this_task_arena::max_concurrency()) + 1;
     if (stats_slots_.size() < slots) stats_slots_.resize(slots);
     for (StatsSlot& s : stats_slots_) s.stats = FrameStats{};
-    bins_.begin_frame(TargetInfo{target.width(), target.height(), tile_size_});
-    const VertexKernels kernels = knobs_.precise_reference ? vertex_kernels_reference() : vertex_kernels_for(level_);
-    const WindowVerticesFn window_vertices = window_vertices_for(level_);
+    FrameWork fw;
+    fw.target = &target;
+    fw.target_info = TargetInfo{target.width(), target.height(), tile_size_};
+    fw.kernels = knobs_.precise_reference ? vertex_kernels_reference() : vertex_kernels_for(level_);
+    fw.window_vertices = window_vertices_for(level_);
 
     // Per-draw records live in the arena (no allocation once warmed up).
     const std::size_t draw_count = frame.draws.size();
     DrawWork* work = arena_.allocate_array<DrawWork>(draw_count ? draw_count : 1);
-    struct VertexBlock { std::uint32_t draw; std::uint32_t block; };
-    std::size_t block_total = 0;
+    fw.work = work;
     for (std::size_t d = 0; d < draw_count; ++d) {
         const Draw& draw = frame.draws[d];
         DrawWork* w = new (&work[d]) DrawWork{};
+        w->draw = &draw;
         w->setup = make_draw_setup(draw, static_cast<std::uint32_t>(d));
         w->setup.affine = knobs_.interpolation == Interpolation::Affine;
         w->setup.subpixel_bits = knobs_.subpixel_bits;
@@ -166,8 +202,6 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         if (draw.state.texture_unit.texture)
             w->setup.sampler = new (arena_.allocate_array<SamplerUniforms>(1))
                 SamplerUniforms(make_sampler_uniforms(draw.state.texture_unit));
-        allocate_outputs(arena_, lit_state(draw), draw.mesh.vertex_count, w->verts);
-        block_total += vertex_blocks(*w);
         if (kernel_names) {
             const std::string vertex = knobs_.precise_reference
                                            ? std::string("reference_double")
@@ -178,69 +212,149 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         }
     }
 
-    // 1. Vertex shading: every block of every draw is one task.
-    VertexBlock* blocks = arena_.allocate_array<VertexBlock>(block_total ? block_total : 1);
-    std::size_t b = 0;
-    for (std::size_t d = 0; d < draw_count; ++d) {
-        const std::size_t n = vertex_blocks(work[d]);
-        for (std::size_t k = 0; k < n; ++k) blocks[b++] = {std::uint32_t(d), std::uint32_t(k)};
-    }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, block_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            DrawWork& w = work[blocks[i].draw];
-            const std::size_t first = std::size_t(blocks[i].block) * kVerticesPerBlock;
-            const std::size_t count = std::min(kVerticesPerBlock, w.verts.count - first);
-            kernels.shade_vertices(w.uniforms, w.input, first, count, w.verts);
-            write_texcoords(w.input, first, count, w.verts);
-            window_vertices(w.window, first, count, w.verts);  // while the block is in cache
-        }
-    });
-
-    // 2. Setup and binning: chunks are numbered in submission order, which
-    // is the order every tile replays them in.
-    std::size_t chunk_total = 0;
+    // Chunks are numbered in submission order, which is the order the
+    // batches take them in and every tile replays them in. A draw without
+    // triangles has no chunk and is never shaded.
     for (std::size_t d = 0; d < draw_count; ++d) {
         DrawWork& w = work[d];
         w.chunk_count = (w.triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk;
-        w.first_chunk = bins_.add_chunks(w.chunk_count);
-        chunk_total += w.chunk_count;
+        fw.chunk_total += w.chunk_count;
     }
-    struct ChunkRef { std::uint32_t draw; std::uint32_t index; };
-    ChunkRef* chunks = arena_.allocate_array<ChunkRef>(chunk_total ? chunk_total : 1);
+    fw.chunks = arena_.allocate_array<ChunkRef>(fw.chunk_total ? fw.chunk_total : 1);
     std::size_t c = 0;
     for (std::size_t d = 0; d < draw_count; ++d)
-        for (std::size_t k = 0; k < work[d].chunk_count; ++k) chunks[c++] = {std::uint32_t(d), std::uint32_t(k)};
+        for (std::size_t k = 0; k < work[d].chunk_count; ++k) fw.chunks[c++] = {std::uint32_t(d), std::uint32_t(k)};
 
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        FrameStats& s = local_stats();
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const DrawWork& w = work[chunks[i].draw];
-            const std::size_t begin = std::size_t(chunks[i].index) * kTrianglesPerChunk;
-            const std::size_t end = std::min(begin + kTrianglesPerChunk, w.triangles);
-            bins_.setup_chunk(w.first_chunk + chunks[i].index, w.setup, w.verts, begin, end, s);
+    fw.first_clear.clear = frame.clear;
+    for (int i = 0; i < 4; ++i) fw.first_clear.color[i] = float_to_unorm8(frame.clear_color[i]);
+    fw.first_clear.depth = frame.clear_depth;
+    fw.later_clear = fw.first_clear;
+    fw.later_clear.clear = false;
+    // Early depth bounds start from the frame's clear and are carried from
+    // batch to batch (rasterize_tile).
+    const std::size_t tiles = std::size_t((target.width() + tile_size_ - 1) / tile_size_) *
+                              std::size_t((target.height() + tile_size_ - 1) / tile_size_);
+    block_zmax_.assign(tiles * block_zmax_per_tile(tile_size_), initial_block_zmax(fw.first_clear));
+
+    // Batch k rasterizes from bins_[k % 2] while batch k + 1 is prepared in
+    // the other; the first batch always exists (it clears).
+    prepare_batch(fw, 0);
+    for (int slot = 0, batch = 0;; slot ^= 1, ++batch) {
+        if (fw.next_chunk == fw.chunk_total) {
+            rasterize_batch(fw, slot, batch == 0);
+            break;
         }
-    });
-
-    bins_.finish_binning();
-
-    // 3. Rasterization: heavy tiles first, so the last task to finish is short.
-    ClearState clear;
-    clear.clear = frame.clear;
-    for (int i = 0; i < 4; ++i) clear.color[i] = float_to_unorm8(frame.clear_color[i]);
-    clear.depth = frame.clear_depth;
-    const int tile_count = bins_.tiles_x() * bins_.tiles_y();
-    tile_order_.resize(static_cast<std::size_t>(tile_count));
-    for (int t = 0; t < tile_count; ++t) tile_order_[static_cast<std::size_t>(t)] = t;
-    std::stable_sort(tile_order_.begin(), tile_order_.end(),
-                     [&](int a, int b2) { return bins_.tile_load(a) > bins_.tile_load(b2); });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tile_order_.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          FrameStats& s = local_stats();
-                          for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              rasterize_tile(bins_, tile_order_[i], clear, target, level_, s, generic_kernels_);
-                      });
+        tbb::parallel_invoke([&] { rasterize_batch(fw, slot, batch == 0); }, [&] { prepare_batch(fw, slot ^ 1); });
+    }
 
     for (const StatsSlot& s : stats_slots_) add(stats, s.stats);
+    stats.batches = fw.batches;
+    stats.batch_bin_bytes_max = fw.batch_bin_bytes_max;
+}
+
+void FrameProcessor::shade_new_draws(FrameWork& fw, std::size_t chunk_begin, std::size_t chunk_end,
+                                     int vertex_arena) {
+    // The draws whose first chunk is in the step, shaded whole (indices may
+    // name any vertex): every block of every such draw is one task.
+    std::size_t block_total = 0;
+    for (std::size_t c = chunk_begin; c < chunk_end; ++c) {
+        if (fw.chunks[c].index != 0) continue;
+        DrawWork& w = fw.work[fw.chunks[c].draw];
+        allocate_outputs(vertex_arenas_[vertex_arena], lit_state(*w.draw), w.draw->mesh.vertex_count, w.verts);
+        w.vertex_arena = vertex_arena;
+        block_total += vertex_blocks(w);
+    }
+    if (block_total == 0) return;
+    struct VertexBlock { std::uint32_t draw; std::uint32_t block; };
+    VertexBlock* blocks = arena_.allocate_array<VertexBlock>(block_total);
+    std::size_t b = 0;
+    for (std::size_t c = chunk_begin; c < chunk_end; ++c) {
+        if (fw.chunks[c].index != 0) continue;
+        const std::uint32_t d = fw.chunks[c].draw;
+        const std::size_t n = vertex_blocks(fw.work[d]);
+        for (std::size_t k = 0; k < n; ++k) blocks[b++] = {d, std::uint32_t(k)};
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, block_total, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            DrawWork& w = fw.work[blocks[i].draw];
+            const std::size_t first = std::size_t(blocks[i].block) * kVerticesPerBlock;
+            const std::size_t count = std::min(kVerticesPerBlock, w.verts.count - first);
+            fw.kernels.shade_vertices(w.uniforms, w.input, first, count, w.verts);
+            write_texcoords(w.input, first, count, w.verts);
+            fw.window_vertices(w.window, first, count, w.verts);  // while the block is in cache
+        }
+    });
+}
+
+void FrameProcessor::prepare_batch(FrameWork& fw, int slot) {
+    FrameBins& bins = bins_[slot];
+    bins.begin_frame(fw.target_info);
+    // A draw carried over from the previous batch keeps its vertices; every
+    // other draw in the other arena has all its chunks set up already.
+    int fresh = 0;
+    if (fw.next_chunk < fw.chunk_total && fw.chunks[fw.next_chunk].index != 0)
+        fresh = 1 - fw.work[fw.chunks[fw.next_chunk].draw].vertex_arena;
+    vertex_arenas_[fresh].reset();
+
+    // Steps of chunks, each sized by the bytes per triangle the previous
+    // one measured to fill what is left of the budget.
+    const std::size_t budget = knobs_.bin_budget_bytes;
+    std::size_t bytes = 0;
+    while (fw.next_chunk < fw.chunk_total && bytes < budget) {
+        const double want = double(budget - bytes) / bin_bytes_per_triangle_;
+        const std::size_t begin = fw.next_chunk;
+        std::size_t end = begin, triangles = 0;
+        do triangles += fw.chunk_triangles(end++);
+        while (end < fw.chunk_total && double(triangles) < want);
+
+        shade_new_draws(fw, begin, end, fresh);
+        const std::size_t first = bins.add_chunks(end - begin);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            FrameStats& s = local_stats();
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const DrawWork& w = fw.work[fw.chunks[i].draw];
+                const std::size_t tri_begin = std::size_t(fw.chunks[i].index) * kTrianglesPerChunk;
+                bins.setup_chunk(first + (i - begin), w.setup, w.verts, tri_begin, tri_begin + fw.chunk_triangles(i), s);
+            }
+        });
+        std::size_t step_bytes = 0;
+        for (std::size_t i = 0; i < end - begin; ++i) step_bytes += bins.chunk_bytes(first + i);
+        bytes += step_bytes;
+        bin_bytes_per_triangle_ = std::max(kMinBinBytesPerTriangle, double(step_bytes) / double(triangles));
+        fw.next_chunk = end;
+    }
+    ++fw.batches;
+    fw.batch_bin_bytes_max = std::max<std::uint64_t>(fw.batch_bin_bytes_max, bytes);
+
+    // Tiles to draw, heavy first so the last task to finish is short: all of
+    // them when the batch clears, else those with triangles. Ties keep tile
+    // order (std::sort: std::stable_sort would allocate).
+    bins.finish_binning();
+    std::vector<int>& order = tile_order_[slot];
+    order.clear();
+    const int tile_count = bins.tiles_x() * bins.tiles_y();
+    const bool clears = fw.batches == 1 && fw.first_clear.clear;
+    for (int t = 0; t < tile_count; ++t)
+        if (clears || bins.tile_load(t) > 0) order.push_back(t);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const std::size_t la = bins.tile_load(a), lb = bins.tile_load(b);
+        return la != lb ? la > lb : a < b;
+    });
+}
+
+void FrameProcessor::rasterize_batch(FrameWork& fw, int slot, bool first) {
+    const FrameBins& bins = bins_[slot];
+    const std::vector<int>& order = tile_order_[slot];
+    const ClearState& clear = first ? fw.first_clear : fw.later_clear;
+    const std::size_t zmax_per_tile = block_zmax_per_tile(tile_size_);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        FrameStats& s = local_stats();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const int tile = order[i];
+            rasterize_tile(bins, tile, clear, *fw.target, level_, s, generic_kernels_,
+                           block_zmax_.data() + std::size_t(tile) * zmax_per_tile);
+        }
+    });
 }
 
 }  // namespace tessera::detail

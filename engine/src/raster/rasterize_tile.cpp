@@ -30,7 +30,7 @@ void clear_tile(const ClearState& clear, const TileTarget& tt) {
 }  // namespace
 
 void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb, SimdLevel level,
-                    FrameStats& stats, bool generic_kernels) {
+                    FrameStats& stats, bool generic_kernels, float* block_zmax) {
     bins.finish_binning();
     const FrameBins::Impl& im = bins.impl();
     const int size = 1 << im.tile_shift;
@@ -45,14 +45,17 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
     tt.y1 = std::min(tt.y0 + size, std::min(fb.height(), im.target.height));
     if (clear.clear) clear_tile(clear, tt);
 
-    // Early depth rejection per 8x8 block: the stored depth is at most the
-    // clear depth after a clear, unknown (caller's memory) otherwise.
+    // Early depth rejection per 8x8 block (frame_bins.h): the caller's bounds
+    // carried over from earlier batches, or fresh ones.
     constexpr int kBlocksPerRow = kMaxTileSize / int(kBlockSize);
-    float block_zmax[kBlocksPerRow * kBlocksPerRow];
+    float local_zmax[kBlocksPerRow * kBlocksPerRow];
     if (tt.depth) {
         const int bw = (tt.x1 - tt.x0 + int(kBlockSize) - 1) / int(kBlockSize);
         const int bh = (tt.y1 - tt.y0 + int(kBlockSize) - 1) / int(kBlockSize);
-        std::fill(block_zmax, block_zmax + bw * bh, clear.clear ? clear.depth : INFINITY);
+        if (!block_zmax) {
+            block_zmax = local_zmax;
+            std::fill(block_zmax, block_zmax + bw * bh, initial_block_zmax(clear));
+        }
         tt.block_zmax = block_zmax;
         tt.block_zmax_stride = bw;
     }
