@@ -1,5 +1,7 @@
 // GL ES 1.1 error semantics of the facade: the first error sticks until
 // glGetError reads it, and an erroneous call changes nothing.
+#include "gl_context_test.h"
+
 #include <tessera/gles1.h>
 
 #include <gtest/gtest.h>
@@ -8,28 +10,9 @@
 
 namespace {
 
-class Gles1 : public ::testing::Test {
+class Gles1 : public gles1_test::GlContextTest {
 protected:
-    void SetUp() override {
-        ctx_ = tessera::gles1::create_context(device_, fb_);
-        tessera::gles1::make_current(ctx_);
-    }
-    void TearDown() override { tessera::gles1::destroy_context(ctx_); }
-
-    std::array<std::uint8_t, 4> pixel(int x, int y) const {
-        const std::uint8_t* p = fb_.color_row(y) + 4 * x;
-        return {p[0], p[1], p[2], p[3]};
-    }
-    void draw_full_screen_quad() {
-        static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 0, quad);
-        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
-    }
-
-    tessera::Device device_;
-    tessera::Framebuffer fb_{16, 16};
-    tessera::gles1::Context* ctx_ = nullptr;
+    void draw_full_screen_quad() { draw_quad(0.0f); }
 };
 
 TEST_F(Gles1, FirstErrorSticksUntilRead) {

@@ -1,5 +1,7 @@
 // The facade's fog, alpha test and scissor calls: GL ES 1.1 error semantics,
 // glIsEnabled, and what they draw (the scissored glClear included).
+#include "gl_context_test.h"
+
 #include <tessera/gles1.h>
 
 #include <gtest/gtest.h>
@@ -8,30 +10,7 @@
 
 namespace {
 
-class Gles1Fragment : public ::testing::Test {
-protected:
-    void SetUp() override {
-        ctx_ = tessera::gles1::create_context(device_, fb_);
-        tessera::gles1::make_current(ctx_);
-    }
-    void TearDown() override { tessera::gles1::destroy_context(ctx_); }
-
-    std::array<std::uint8_t, 4> pixel(int x, int y) const {
-        const std::uint8_t* p = fb_.color_row(y) + 4 * x;
-        return {p[0], p[1], p[2], p[3]};
-    }
-    float depth(int x, int y) const { return fb_.depth()[y * fb_.width() + x]; }
-    void draw_quad(float z) {
-        const GLfloat quad[] = {-1, -1, z, 1, -1, z, 1, 1, z, -1, 1, z};
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 0, quad);
-        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
-    }
-
-    tessera::Device device_;
-    tessera::Framebuffer fb_{16, 16};
-    tessera::gles1::Context* ctx_ = nullptr;
-};
+class Gles1Fragment : public gles1_test::GlContextTest {};
 
 using Rgba = std::array<std::uint8_t, 4>;
 

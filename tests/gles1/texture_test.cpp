@@ -1,6 +1,8 @@
 // GL ES 1.1 texture calls of the facade: names, uploads, parameters and the
 // texture environment with GL's error semantics; completeness (a mipmapped
 // min filter needs every level, or GL_GENERATE_MIPMAP) and what is drawn.
+#include "gl_context_test.h"
+
 #include <tessera/gles1.h>
 
 #include <gtest/gtest.h>
@@ -10,14 +12,12 @@
 
 namespace {
 
-class Gles1Texture : public ::testing::Test {
+class Gles1Texture : public gles1_test::GlContextTest {
 protected:
-    void SetUp() override {
-        ctx_ = tessera::gles1::create_context(device_, fb_);
-        tessera::gles1::make_current(ctx_);
-    }
-    void TearDown() override { tessera::gles1::destroy_context(ctx_); }
+    Gles1Texture() : GlContextTest(8, 8) {}
 
+
+    // As ints, to compare with brace lists.
     std::array<int, 4> pixel(int x, int y) const {
         const std::uint8_t* p = fb_.color_row(y) + 4 * x;
         return {p[0], p[1], p[2], p[3]};
@@ -36,9 +36,6 @@ protected:
         glFinish();
     }
 
-    tessera::Device device_;
-    tessera::Framebuffer fb_{8, 8};
-    tessera::gles1::Context* ctx_ = nullptr;
 };
 
 const std::uint8_t kRed4x4[4 * 4 * 4] = {

@@ -1,4 +1,6 @@
 // Alpha test and scissor (state.h) end to end through the public API.
+#include "quad_draw.h"
+
 #include <tessera/tessera.h>
 
 #include <gtest/gtest.h>
@@ -13,28 +15,8 @@ namespace {
 using namespace tessera;
 using Rgba = std::array<std::uint8_t, 4>;
 
-struct Quad {
-    std::array<glm::vec4, 4> positions;
-    std::array<std::uint32_t, 6> indices{0, 1, 2, 0, 2, 3};
-    explicit Quad(float z_ndc = 0.0f, glm::vec2 lo = {-1, -1}, glm::vec2 hi = {1, 1})
-        : positions{glm::vec4(lo.x, lo.y, z_ndc, 1), glm::vec4(hi.x, lo.y, z_ndc, 1),
-                    glm::vec4(hi.x, hi.y, z_ndc, 1), glm::vec4(lo.x, hi.y, z_ndc, 1)} {}
-    Draw draw(glm::vec4 color) const {
-        Draw d;
-        d.mesh.positions = positions.data();
-        d.mesh.vertex_count = positions.size();
-        d.mesh.indices = indices.data();
-        d.mesh.index_count = indices.size();
-        d.state.lighting = false;
-        d.state.color = color;
-        return d;
-    }
-};
-
-Rgba pixel(const Framebuffer& fb, int x, int y) {
-    const std::uint8_t* p = fb.color_row(y) + 4 * x;
-    return {p[0], p[1], p[2], p[3]};
-}
+using pipeline_test::pixel;
+using pipeline_test::Quad;
 
 bool passes(CompareFunc f, int a, int ref) {
     switch (f) {

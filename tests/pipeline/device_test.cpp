@@ -1,4 +1,6 @@
 // The public API end to end: device options, submission, fences, errors.
+#include "quad_draw.h"
+
 #include <tessera/tessera.h>
 
 #include <gtest/gtest.h>
@@ -15,27 +17,8 @@ using tessera::Draw;
 using tessera::Frame;
 using tessera::Framebuffer;
 
-// A quad covering the whole viewport at depth 0, unlit, in the given color.
-struct FullScreenQuad {
-    std::array<glm::vec4, 4> positions{glm::vec4(-1, -1, 0, 1), glm::vec4(1, -1, 0, 1), glm::vec4(1, 1, 0, 1),
-                                       glm::vec4(-1, 1, 0, 1)};
-    std::array<std::uint32_t, 6> indices{0, 1, 2, 0, 2, 3};
-    Draw draw(glm::vec4 color) const {
-        Draw d;
-        d.mesh.positions = positions.data();
-        d.mesh.vertex_count = positions.size();
-        d.mesh.indices = indices.data();
-        d.mesh.index_count = indices.size();
-        d.state.lighting = false;
-        d.state.color = color;
-        return d;
-    }
-};
-
-std::array<std::uint8_t, 4> pixel(const Framebuffer& fb, int x, int y) {
-    const std::uint8_t* p = fb.color_row(y) + 4 * x;
-    return {p[0], p[1], p[2], p[3]};
-}
+using FullScreenQuad = pipeline_test::Quad;  // by default the whole viewport at depth 0
+using pipeline_test::pixel;
 
 TEST(Device, ClearOnlyFrameFillsTheClearColor) {
     Device device;

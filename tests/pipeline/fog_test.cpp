@@ -1,6 +1,8 @@
 // Fog (state.h Fog) end to end through the public API: every mode against a
 // double-precision evaluation of the eye depth and the fog equation per
 // pixel, flat shading, clipping, w != 1, and fog that changes nothing.
+#include "quad_draw.h"
+
 #include <tessera/tessera.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -21,19 +23,12 @@ constexpr int kW = 96, kH = 72;
 // from z_e = +4 (behind the eye: clipped at the near plane) to -40 (beyond
 // the far plane: clipped there), so the eye depth spans the whole frustum.
 struct Floor {
-    std::array<glm::vec4, 4> positions{glm::vec4(-40, -1, 4, 1), glm::vec4(40, -1, 4, 1),
-                                       glm::vec4(40, -1, -40, 1), glm::vec4(-40, -1, -40, 1)};
-    std::array<std::uint32_t, 6> indices{0, 1, 2, 0, 2, 3};
+    pipeline_test::Quad quad{{glm::vec4(-40, -1, 4, 1), glm::vec4(40, -1, 4, 1), glm::vec4(40, -1, -40, 1),
+                              glm::vec4(-40, -1, -40, 1)}};
     glm::mat4 projection = glm::perspective(glm::radians(60.0f), float(kW) / kH, 0.5f, 30.0f);
 
     Draw draw(glm::vec4 color, const Fog& fog) const {
-        Draw d;
-        d.mesh.positions = positions.data();
-        d.mesh.vertex_count = positions.size();
-        d.mesh.indices = indices.data();
-        d.mesh.index_count = indices.size();
-        d.state.lighting = false;
-        d.state.color = color;
+        Draw d = quad.draw(color);
         d.state.projection = projection;
         d.state.fog = fog;
         return d;
@@ -182,7 +177,7 @@ TEST(Fog, HomogeneousPositionsUseEyeDepthOverW) {
     Floor floor;
     Fog fog{true, FogMode::Linear, {0, 0, 1, 1}, 1.0f, 1.0f, 20.0f};
     const std::vector<std::uint8_t> one = render(frame_of(floor.draw({1, 1, 0, 1}, fog)));
-    for (glm::vec4& p : floor.positions) p *= 2.0f;
+    for (glm::vec4& p : floor.quad.positions) p *= 2.0f;
     const std::vector<std::uint8_t> two = render(frame_of(floor.draw({1, 1, 0, 1}, fog)));
     ASSERT_EQ(one.size(), two.size());
     int differing = 0;
