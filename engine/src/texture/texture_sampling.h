@@ -16,38 +16,21 @@
 
 #include "texture/sampler_uniforms.h"
 
+#include <tessera/simd/math.h>
+
 #include <cstdint>
 
 namespace tessera::detail {
 
-// log2(x) for x > 0 from the exponent and a polynomial of the mantissa
-// (Cephes' logf coefficients, as simd/math.h), with plain multiplies and
-// adds so that every width rounds alike; within a few ulp, which is plenty
-// for a level of detail. 0 and subnormals give about -127, +inf about 128.
+// log2(x) for a level of detail: simd::log2 with unfused multiply-adds (the
+// same bits at every SIMD width, so every level draws the same pixels), x
+// first clamped to the positive normal floats (0, subnormals and NaN on x86
+// operand order give about -126, +inf about 128), so lambda stays finite.
 template <class V>
 V texture_log2(V x) {
-    using I = typename V::int_type;
-    x = max(x, V(1.17549435e-38f));       // 0, subnormals (and NaN on x86 order) -> FLT_MIN
-    x = min(x, V(3.40282347e+38f));       // +inf -> FLT_MAX
-    const I b = as_int(x);
-    I e = shr_logical(b, 23) - I(127);
-    V m = as_float((b & I(0x007fffff)) | I(0x3f800000));  // [1, 2)
-    const auto high = cmp_gt(m, V(1.41421356f));
-    m = select(high, m * V(0.5f), m);
-    e = e + select(high, I(1), I(0));
-    const V f = m - V(1.0f);
-    const V z = f * f;
-    V p = V(7.0376836292e-2f);
-    p = p * f + V(-1.1514610310e-1f);
-    p = p * f + V(1.1676998740e-1f);
-    p = p * f + V(-1.2420140846e-1f);
-    p = p * f + V(1.4249322787e-1f);
-    p = p * f + V(-1.6668057665e-1f);
-    p = p * f + V(2.0000714765e-1f);
-    p = p * f + V(-2.4999993993e-1f);
-    p = p * f + V(3.3333331174e-1f);
-    const V ln = f + (f * z * p + V(-0.5f) * z);  // ln(1 + f)
-    return ln * V(1.44269504f) + to_float(e);
+    x = max(x, V(1.17549435e-38f));
+    x = min(x, V(3.40282347e+38f));
+    return simd::log2<V, simd::UnfusedMulAdd>(x);
 }
 
 // Lambda of the quad whose pixels (x0, y0), (x0 + 1, y0), (x0, y0 + 1) have

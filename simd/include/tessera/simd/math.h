@@ -54,11 +54,24 @@ inline V exp2(V x) {
     return p * as_float((n1 + I(127)) << 23) * as_float((n2 + I(127)) << 23);
 }
 
+// How log2 rounds its multiply-adds. FusedMulAdd (the default) uses fma(),
+// one rounding where the lanes have FMA (AVX2, AVX-512), two elsewhere;
+// UnfusedMulAdd multiplies, then adds, at every width, so every width gives
+// the same bits (what pixel kernels that must agree across levels want).
+struct FusedMulAdd {
+    template <FloatLane V>
+    static V apply(V a, V b, V c) { return fma(a, b, c); }
+};
+struct UnfusedMulAdd {
+    template <FloatLane V>
+    static V apply(V a, V b, V c) { return a * b + c; }
+};
+
 // log2(x): x = 2^e * m with m in [sqrt(1/2), sqrt(2)), then
 // ln(1 + f) = f - f^2/2 + f^3 P(f), f = m - 1 (exact), P the minimax
 // polynomial of Cephes' logf. Special values as IEEE: log2(0) = -inf,
 // log2(x < 0) = NaN, log2(inf) = inf, NaN -> NaN.
-template <FloatLane V>
+template <FloatLane V, class MulAdd = FusedMulAdd>
 inline V log2(V x) {
     using I = typename V::int_type;
     const auto subnormal = cmp_lt(x, V(FLT_MIN));
@@ -72,21 +85,21 @@ inline V log2(V x) {
     const V f = m - V(1.0f);  // exact (Sterbenz)
     const V z = f * f;
     V p = V(7.0376836292e-2f);
-    p = fma(p, f, V(-1.1514610310e-1f));
-    p = fma(p, f, V(1.1676998740e-1f));
-    p = fma(p, f, V(-1.2420140846e-1f));
-    p = fma(p, f, V(1.4249322787e-1f));
-    p = fma(p, f, V(-1.6668057665e-1f));
-    p = fma(p, f, V(2.0000714765e-1f));
-    p = fma(p, f, V(-2.4999993993e-1f));
-    p = fma(p, f, V(3.3333331174e-1f));
-    const V y = fma(f * z, p, V(-0.5f) * z);  // ln(1+f) - f
+    p = MulAdd::apply(p, f, V(-1.1514610310e-1f));
+    p = MulAdd::apply(p, f, V(1.1676998740e-1f));
+    p = MulAdd::apply(p, f, V(-1.2420140846e-1f));
+    p = MulAdd::apply(p, f, V(1.4249322787e-1f));
+    p = MulAdd::apply(p, f, V(-1.6668057665e-1f));
+    p = MulAdd::apply(p, f, V(2.0000714765e-1f));
+    p = MulAdd::apply(p, f, V(-2.4999993993e-1f));
+    p = MulAdd::apply(p, f, V(3.3333331174e-1f));
+    const V y = MulAdd::apply(f * z, p, V(-0.5f) * z);  // ln(1+f) - f
     // f * log2(e) is the big term: add the rounding error of log2(e) as a
     // float (kLog2eErr) so that, with FMA, it is rounded only once.
     constexpr float kLog2e = 1.44269502f;
     constexpr float kLog2eErr = 1.92596299e-8f;
     const V ef = to_float(e);
-    V r = fma(f, V(kLog2e), fma(y, V(kLog2e), f * V(kLog2eErr)));
+    V r = MulAdd::apply(f, V(kLog2e), MulAdd::apply(y, V(kLog2e), f * V(kLog2eErr)));
     r = r + ef;
     r = select(is_finite(x), r, x);                      // inf -> inf, NaN -> NaN
     r = select(cmp_lt(x, V(0.0f)), V(__builtin_nanf("")), r);  // also -inf
