@@ -58,33 +58,7 @@ Scene parse_document(std::string_view text, const std::filesystem::path& base_di
     return scene;
 }
 
-Primitive engine_primitive(PrimitiveKind p) {
-    switch (p) {
-    case PrimitiveKind::Triangles: return Primitive::Triangles;
-    case PrimitiveKind::TriangleStrip: return Primitive::TriangleStrip;
-    case PrimitiveKind::TriangleFan: return Primitive::TriangleFan;
-    case PrimitiveKind::Points: return Primitive::Points;
-    case PrimitiveKind::Lines: return Primitive::Lines;
-    case PrimitiveKind::LineStrip: return Primitive::LineStrip;
-    case PrimitiveKind::LineLoop: return Primitive::LineLoop;
-    }
-    return Primitive::Triangles;
-}
-
 }  // namespace
-
-tessera::Mesh MeshData::view() const {
-    tessera::Mesh m;
-    m.primitive = engine_primitive(primitive);
-    m.positions = positions.data();
-    m.normals = normals.empty() ? nullptr : normals.data();
-    m.colors = colors.empty() ? nullptr : colors.data();
-    m.texcoords = texcoords.empty() ? nullptr : texcoords.data();
-    m.vertex_count = positions.size();
-    m.indices = indices.empty() ? nullptr : indices.data();
-    m.index_count = indices.size();
-    return m;
-}
 
 tessera::Frame Scene::make_frame() const {
     tessera::Frame frame;

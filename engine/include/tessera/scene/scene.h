@@ -35,28 +35,18 @@ public:
     explicit SceneError(const std::string& what) : tessera::Error(what) {}
 };
 
-/// Primitive kinds of the format, including points and lines (issue 6).
-enum class PrimitiveKind : std::uint8_t {
-    Triangles, TriangleStrip, TriangleFan, Points, Lines, LineStrip, LineLoop
-};
+/// Primitive kinds of the format: the engine's (tessera/mesh.h).
+using PrimitiveKind = tessera::Primitive;
 
-/// Geometry owned by the scene. Arrays that a mesh does not have are empty.
+/// Geometry owned by the scene: the engine's MeshBuffer (tessera/mesh.h),
+/// drawn through its view(). Arrays that a mesh does not have are empty;
 /// `indices` may be empty (vertices taken in order).
 /// The loader gives every triangle mesh as an indexed triangle list: strips,
 /// fans (inline, PLY tristrips) and polygons are converted when read, with the
 /// provoking vertex kept last (odd strip triangle i is (i+1, i, i+2)). Points
-/// and lines keep their primitive and their indices as given.
-struct TESSERA_API MeshData {
-    PrimitiveKind primitive = PrimitiveKind::Triangles;
-    std::vector<glm::vec4> positions;
-    std::vector<glm::vec3> normals;
-    std::vector<glm::vec4> colors;  ///< as in the file (clamping is the engine's job)
-    std::vector<glm::vec2> texcoords;
-    std::vector<std::uint32_t> indices;
-
-    /// A view for the engine.
-    tessera::Mesh view() const;
-};
+/// and lines keep their primitive and their indices as given. Colors are as
+/// in the file (clamping is the engine's job).
+using MeshData = tessera::MeshBuffer;
 
 // The engine's texture enums (tessera/texture.h), under the scene's names too.
 using tessera::TextureEnv;
