@@ -137,8 +137,9 @@ def make(results_dir, root):
     out += ["", "**Specialization**: vertex kernels with a specialized variant vs `force_generic` (one "
             "thread, M vertices/s), and whole frames of the standard scenes lit by one directional "
             "diffuse light with `DeviceOptions::generic_kernels` off and on (median ms per frame, frames "
-            "alternating; the generic raster kernel's run-time branches are uniform per draw and predicted, "
-            "and vertex shading is a small share of a frame, so whole frames barely move)", ""]
+            "alternating; generic raster kernels have no constant-color path and read the depth, blend and shading "
+            "state per pixel, which the fill-bound frame pays; vertex shading is a small share of the vertex-bound and "
+            "real-mesh frames, which barely move)", ""]
     rows = []
     for key, title in VERTEX_CONFIGS:
         for isa, isa_name in ISAS:

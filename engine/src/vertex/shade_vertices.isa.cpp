@@ -74,7 +74,9 @@ void shade_batch(const VertexUniforms& u, const float* p, const float* nrm, cons
 
     const bool lit = compiled(F, kFeatureLighting) && u.lighting;
     const int planes = compiled(F, kFeatureClipPlanes) ? u.clip_plane_count : 0;
-    Vec4<V> eye{};
+    // Only read where computed below; obj instead of zeros keeps the
+    // compiler from clearing it in memory (a rep stos per batch at AVX2).
+    Vec4<V> eye = obj;
     const bool eye_varyings = (out.varyings.kinds & kEyeVaryings) != 0;
     if ((lit && needs_eye_position(F)) || planes > 0 || eye_varyings) eye = transform4(floats(u.modelview), obj);
     if (out.varyings.count > 0) write_varyings(out.varyings, eye, i, out);
