@@ -5,29 +5,19 @@
 #include "raster/pixel_lanes.h"
 #include "raster/raster_kernels.h"
 
+#include <tessera/simd/math.h>
+
 namespace tessera::detail::TESSERA_ISA_NS {
 
-// exp(-x) for x >= 0 (inf and NaN give 2^-126), in float with
-// mul and add only, so every level computes the same bits:
-// 2^y, y = -x log2(e) clamped to [-126, 0], as 2^n * 2^g with n = round(y)
-// and |g| <= 1/2, 2^g by its Taylor polynomial of degree 7 (truncation
-// below 6e-9). Relative error a few 1e-7 plus the rounding of y (|y| 2^-24):
-// far below the 1/255 of the stored color.
+// exp(-x) for x >= 0 (inf and NaN give 2^-126): simd::exp2 of
+// y = -x log2(e) clamped to [-126, 0], with unfused multiply-adds so that
+// every level computes the same bits. Relative error a few 1e-7 plus the
+// rounding of y (|y| 2^-24): far below the 1/255 of the stored color.
 inline Lanes::F exp_neg(Lanes::F x) {
     using L = Lanes;
     L::F y = L::mul(x, L::fsplat(-1.4426950408889634f));
     y = L::fmin(L::fmax(y, L::fsplat(-126.0f)), L::fsplat(0.0f));
-    const L::I n = L::round_to_int(y);
-    const L::F g = L::sub(y, L::to_float(n));  // exact
-    L::F p = L::fsplat(1.5252733804059838e-05f);
-    p = L::add(L::mul(p, g), L::fsplat(1.5403530393381606e-04f));
-    p = L::add(L::mul(p, g), L::fsplat(1.3333558146428441e-03f));
-    p = L::add(L::mul(p, g), L::fsplat(9.6181291076284772e-03f));
-    p = L::add(L::mul(p, g), L::fsplat(5.5504108664821576e-02f));
-    p = L::add(L::mul(p, g), L::fsplat(2.4022650695910071e-01f));
-    p = L::add(L::mul(p, g), L::fsplat(6.9314718055994531e-01f));
-    p = L::add(L::mul(p, g), L::fsplat(1.0f));
-    return L::mul(p, L::bits_to_float(L::shl<23>(L::iadd(n, L::isplat(127)))));  // 2^n: n >= -126 is normal
+    return simd::exp2<SimdFloat, simd::UnfusedMulAdd>(SimdFloat(y)).v;
 }
 
 // The fog factor f in [0, 1] of eye depths z (>= 0).

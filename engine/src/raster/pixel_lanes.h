@@ -10,6 +10,7 @@
 #error "pixel_lanes.h is for *.isa.cpp files only"
 #endif
 
+#include <tessera/simd/isa_lanes.h>
 #include <tessera/state.h>
 
 #include <cmath>
@@ -210,5 +211,12 @@ struct Lanes {
 };
 
 #endif
+
+// The simd library's float lanes of the same width (8 on AVX2 and AVX-512,
+// 4 on SSE4.1, 1 scalar): what code written over simd/'s lane types
+// (vertex/lighting.h, texture/texture_sampling.h, simd/math.h) runs on in
+// the kernels; SimdFloat(l) and .v convert, at no cost.
+using SimdFloat = simd::isa_lanes_max8::vfloat;
+static_assert(SimdFloat::width == Lanes::N, "the simd lanes are the raster's lanes");
 
 }  // namespace tessera::detail::TESSERA_ISA_NS

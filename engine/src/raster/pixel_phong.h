@@ -13,21 +13,14 @@
 #include "raster/raster_kernels.h"
 #include "vertex/lighting.h"
 
-#include <tessera/simd/isa_lanes.h>
-
 namespace tessera::detail::TESSERA_ISA_NS {
-
-// The simd library's lanes of the raster's width (pixel_lanes.h: 8 lanes on
-// AVX2 and AVX-512, 4 on SSE4.1, 1 scalar), the type lighting.h runs on.
-using PhongLane = simd::isa_lanes_max8::vfloat;
-static_assert(PhongLane::width == Lanes::N, "Phong lanes are the raster's lanes");
 
 // Lights the pixels of one lane group. c: in, the interpolated vertex color
 // (unclamped); out, the lit color of the face, clamped to [0, 1]. A back
 // face (kTriangleBackFace: two-sided lighting) takes -n and the back
 // material; only then is the back side computed.
 inline void phong_shade(const PixelPhong& ph, const PixelVaryings& pv, bool back_face, Lanes::F c[4]) {
-    using V = PhongLane;
+    using V = SimdFloat;  // lighting.h runs on simd/ lanes
     const VertexUniforms& u = *ph.uniforms;
     auto at = [&](int k) { return V(pv.at(ph.slot + k)); };  // normal x, y, z, then P x, y, z
     Vec3<V> n{at(0), at(1), at(2)};

@@ -11,15 +11,9 @@
 #include "raster/raster_kernels.h"
 #include "texture/texture_sampling.h"
 
-#include <tessera/simd/isa_lanes.h>
-
 namespace tessera::detail::TESSERA_ISA_NS {
 
-// simd/ lanes of the kernels' width (8 at AVX2 and AVX-512, 4, 1): the
-// sampler is written over them.
-using TextureLanes = simd::isa_lanes_max8;
-using TexF = TextureLanes::vfloat;
-static_assert(TextureLanes::width == Lanes::N, "the sampler runs on the kernels' lanes");
+using TexF = SimdFloat;  // the sampler is written over simd/ lanes
 
 // s and t at the pixels (fc, fr) of the block, perspective-correct.
 struct TexCoords {

@@ -32,29 +32,7 @@ inline V clamp(V x, V lo, V hi) {
     return min(hi, max(lo, x));
 }
 
-// 2^x. Taylor polynomial of degree 7 of 2^g, |g| <= 1/2 (truncation error
-// below 6e-9, a tenth of an ulp), scaled by 2^n in two steps so that
-// results in the subnormal range are rounded once and 2^128 is reached.
-template <FloatLane V>
-inline V exp2(V x) {
-    using I = typename V::int_type;
-    x = clamp(x, V(-151.0f), V(128.0f));  // beyond: 0 or +inf anyway
-    const I n = round_to_int(x);
-    const V g = x - to_float(n);  // exact
-    V p = V(1.5252733804059838e-05f);
-    p = fma(p, g, V(1.5403530393381606e-04f));
-    p = fma(p, g, V(1.3333558146428441e-03f));
-    p = fma(p, g, V(9.6181291076284772e-03f));
-    p = fma(p, g, V(5.5504108664821576e-02f));
-    p = fma(p, g, V(2.4022650695910071e-01f));
-    p = fma(p, g, V(6.9314718055994531e-01f));
-    p = fma(p, g, V(1.0f));
-    const I n1 = n >> 1;
-    const I n2 = n - n1;  // n1, n2 in [-76, 64]: both 2^n1 and 2^n2 are normal floats
-    return p * as_float((n1 + I(127)) << 23) * as_float((n2 + I(127)) << 23);
-}
-
-// How log2 rounds its multiply-adds. FusedMulAdd (the default) uses fma(),
+// How exp2 and log2 round their multiply-adds. FusedMulAdd (the default) uses fma(),
 // one rounding where the lanes have FMA (AVX2, AVX-512), two elsewhere;
 // UnfusedMulAdd multiplies, then adds, at every width, so every width gives
 // the same bits (what pixel kernels that must agree across levels want).
@@ -66,6 +44,28 @@ struct UnfusedMulAdd {
     template <FloatLane V>
     static V apply(V a, V b, V c) { return a * b + c; }
 };
+
+// 2^x. Taylor polynomial of degree 7 of 2^g, |g| <= 1/2 (truncation error
+// below 6e-9, a tenth of an ulp), scaled by 2^n in two steps so that
+// results in the subnormal range are rounded once and 2^128 is reached.
+template <FloatLane V, class MulAdd = FusedMulAdd>
+inline V exp2(V x) {
+    using I = typename V::int_type;
+    x = clamp(x, V(-151.0f), V(128.0f));  // beyond: 0 or +inf anyway
+    const I n = round_to_int(x);
+    const V g = x - to_float(n);  // exact
+    V p = V(1.5252733804059838e-05f);
+    p = MulAdd::apply(p, g, V(1.5403530393381606e-04f));
+    p = MulAdd::apply(p, g, V(1.3333558146428441e-03f));
+    p = MulAdd::apply(p, g, V(9.6181291076284772e-03f));
+    p = MulAdd::apply(p, g, V(5.5504108664821576e-02f));
+    p = MulAdd::apply(p, g, V(2.4022650695910071e-01f));
+    p = MulAdd::apply(p, g, V(6.9314718055994531e-01f));
+    p = MulAdd::apply(p, g, V(1.0f));
+    const I n1 = n >> 1;
+    const I n2 = n - n1;  // n1, n2 in [-76, 64]: both 2^n1 and 2^n2 are normal floats
+    return p * as_float((n1 + I(127)) << 23) * as_float((n2 + I(127)) << 23);
+}
 
 // log2(x): x = 2^e * m with m in [sqrt(1/2), sqrt(2)), then
 // ln(1 + f) = f - f^2/2 + f^3 P(f), f = m - 1 (exact), P the minimax
