@@ -133,7 +133,8 @@ template <KernelVariant V>
 std::uint64_t shade_block_any(const BlockPlanes& bp, const BlockVaryings& bvary, const PixelState& ps,
                               const TileTarget& tt, int bx, int by, std::uint64_t mask, bool back_face = false) {
     if constexpr (!V.generic && V.smooth && !V.phong) {
-        constexpr KernelVariant kFlat{false, false, false, V.blend, V.depth, V.fog, V.alpha_test, false, V.texture};
+        constexpr KernelVariant kFlat{.smooth = false, .perspective = false, .blend = V.blend, .depth = V.depth,
+                                       .fog = V.fog, .alpha_test = V.alpha_test, .texture = V.texture};
         if (constant_color(bp)) return shade_block<kFlat>(bp, bvary, ps, tt, bx, by, mask, false);
     }
     return shade_block<V>(bp, bvary, ps, tt, bx, by, mask, back_face);
@@ -281,11 +282,12 @@ std::uint64_t draw_triangles(const ChunkRecords& records, const std::uint64_t* e
 template <bool Smooth, bool Perspective, BlendMode Blend>
 DrawTrianglesFn select_stages(const KernelVariant& v) {
     constexpr auto variant = [](bool fog, bool alpha_test) {
-        return KernelVariant{false, Smooth, Perspective, Blend, DepthVariant::Runtime, fog, alpha_test};
+        return KernelVariant{.smooth = Smooth, .perspective = Perspective, .blend = Blend, .depth = DepthVariant::Runtime,
+                             .fog = fog, .alpha_test = alpha_test};
     };
     if (v.texture)
-        return &draw_triangles<KernelVariant{false, Smooth, Perspective, Blend, DepthVariant::Runtime, false, false,
-                                             false, true}>;
+        return &draw_triangles<KernelVariant{.smooth = Smooth, .perspective = Perspective, .blend = Blend,
+                                             .depth = DepthVariant::Runtime, .texture = true}>;
     if (v.fog && v.alpha_test) return &draw_triangles<variant(true, true)>;
     if (v.fog) return &draw_triangles<variant(true, false)>;
     return &draw_triangles<variant(false, true)>;
@@ -295,7 +297,7 @@ template <bool Smooth, bool Perspective, BlendMode Blend>
 DrawTrianglesFn select_depth(const KernelVariant& v) {
     if (v.fog || v.alpha_test || v.texture) return select_stages<Smooth, Perspective, Blend>(v);
     constexpr auto variant = [](DepthVariant depth) {
-        return KernelVariant{false, Smooth, Perspective, Blend, depth};
+        return KernelVariant{.smooth = Smooth, .perspective = Perspective, .blend = Blend, .depth = depth};
     };
     switch (v.depth) {
         case DepthVariant::Off: return &draw_triangles<variant(DepthVariant::Off)>;
@@ -319,7 +321,7 @@ DrawTrianglesFn select_blend(const KernelVariant& v) {
 // Phong: one kernel per blend mode (the rest is read at run time).
 DrawTrianglesFn select_phong(const KernelVariant& v) {
     constexpr auto variant = [](BlendMode b) {
-        return KernelVariant{false, true, true, b, DepthVariant::Runtime, false, false, true};
+        return KernelVariant{.blend = b, .depth = DepthVariant::Runtime, .phong = true};
     };
     switch (v.blend) {
         case BlendMode::Alpha: return &draw_triangles<variant(BlendMode::Alpha)>;
@@ -333,7 +335,7 @@ DrawTrianglesFn select_phong(const KernelVariant& v) {
 
 DrawTrianglesFn select_draw_triangles(const KernelVariant& v) {
     if (v.phong) return select_phong(v);
-    if (v.generic) return &draw_triangles<KernelVariant{true, true, true, BlendMode::None, DepthVariant::Runtime}>;
+    if (v.generic) return &draw_triangles<KernelVariant{.generic = true, .depth = DepthVariant::Runtime}>;
     if (!v.smooth) return select_blend<false, false>(v);
     return v.perspective ? select_blend<true, true>(v) : select_blend<true, false>(v);
 }
