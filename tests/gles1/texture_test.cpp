@@ -22,10 +22,11 @@ protected:
         const std::uint8_t* p = fb_.color_row(y) + 4 * x;
         return {p[0], p[1], p[2], p[3]};
     }
-    // A full-screen quad with texture coordinates 0..1, unlit, white.
-    void draw_textured_quad() {
+    // A full-screen quad with texture coordinates 0..st_max, unlit, white,
+    // over a cleared framebuffer.
+    void draw_textured_quad(float st_max = 1.0f) {
         static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-        static const GLfloat st[] = {0, 0, 1, 0, 1, 1, 0, 1};
+        const GLfloat st[] = {0, 0, st_max, 0, st_max, st_max, 0, st_max};
         glClearColor(0, 0, 0, 0);
         glClear(GL_COLOR_BUFFER_BIT);
         glEnableClientState(GL_VERTEX_ARRAY);
@@ -161,14 +162,7 @@ TEST_F(Gles1Texture, GenerateMipmapMakesTheLevels) {
     glEnable(GL_TEXTURE_2D);
     // 2 texels over 8 pixels is magnification: shrink the quad to 1 pixel
     // per 2 texels by texture coordinates 0..8 (repeat).
-    static const GLfloat quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-    static const GLfloat st[] = {0, 0, 8, 0, 8, 8, 0, 8};
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, quad);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, 0, st);
-    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
-    glFinish();
+    draw_textured_quad(8.0f);
     EXPECT_EQ(pixel(2, 5), (std::array<int, 4>{128, 0, 128, 255}));  // (255 + 0 + 0 + 255) / 4, rounded
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }

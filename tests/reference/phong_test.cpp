@@ -16,13 +16,6 @@
 namespace tessera::reference {
 namespace {
 
-std::vector<SimdLevel> levels() {
-    std::vector<SimdLevel> v;
-    for (SimdLevel l : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
-        if (int(l) <= int(detect_simd_level())) v.push_back(l);
-    return v;
-}
-
 std::string replaced(std::string s, const std::string& key, const std::string& value) {
     const std::size_t at = s.find(key);
     EXPECT_NE(at, std::string::npos) << key;
@@ -101,7 +94,7 @@ TEST(Phong, DeterministicAcrossThreadsTilesAndKernels) {
     DeviceOptions scalar;
     scalar.simd = SimdLevel::Scalar;
     const TimedRender first = render_scene(s, scalar);
-    for (SimdLevel level : levels()) {
+    for (SimdLevel level : supported_levels()) {
         DeviceOptions o;
         o.simd = level;
         const auto d = conformance::compare_rgba8(render_scene(s, o).rgba, first.rgba, p.width, p.height);
@@ -145,7 +138,7 @@ TEST(Phong, EqualsGouraudWhereLightingIsLinear) {
     for (const Cut& cut : cuts)
         for (bool fog : {false, true})
             for (bool back : {false, true})
-                for (SimdLevel level : levels()) {
+                for (SimdLevel level : supported_levels()) {
                     SCOPED_TRACE(std::string(to_string(level)) + (back ? " back" : " front") + (fog ? " fog " : " ") +
                                  cut.name);
                     DeviceOptions o;
@@ -304,7 +297,7 @@ TEST(Phong, StiffNormalsAndShininessStayFinite) {
     // pow(n.h, 1e4) falls to 0 within a few pixels: a pinpoint highlight
     // over emission + ambient + diffuse, the same within 1/255 at every level.
     std::vector<std::uint8_t> first;
-    for (SimdLevel level : levels()) {
+    for (SimdLevel level : supported_levels()) {
         DeviceOptions o;
         o.simd = level;
         const TimedRender s = render_scene(scene::parse_scene(unit, "."), o);

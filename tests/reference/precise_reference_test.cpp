@@ -23,13 +23,6 @@
 namespace tessera::reference {
 namespace {
 
-std::vector<SimdLevel> levels() {
-    std::vector<SimdLevel> v;
-    for (SimdLevel l : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
-        if (int(l) <= int(detect_simd_level())) v.push_back(l);
-    return v;
-}
-
 // Lit scenes: the repository's example scenes (directional, point and spot
 // lights, local viewer, two-sided lighting, attenuation, specular) with a
 // transparent background, and the procedural sphere and torus.
@@ -91,7 +84,7 @@ TEST(PreciseReference, ExactFloatMathIsWithinOneStepOfTheDoubleReference) {
         DeviceOptions precise;
         precise.precise_reference = true;
         const TimedRender ref = render_scene(ls.scene, precise);
-        for (SimdLevel level : levels()) {
+        for (SimdLevel level : supported_levels()) {
             DeviceOptions o;
             o.simd = level;
             const TimedRender r = render_scene(ls.scene, o);
@@ -125,7 +118,7 @@ TEST(FastMath, ErrorAgainstExactMathIsBounded) {
                           {"pow_fast", FastRsqrt::Off, true, 0.0},
                           {"rsqrt_newton+pow_fast", FastRsqrt::NewtonStep, true, 0.0}};
     for (const LitScene& ls : lit_scenes()) {
-        for (SimdLevel level : levels()) {
+        for (SimdLevel level : supported_levels()) {
             DeviceOptions exact;
             exact.simd = level;
             const TimedRender ref = render_scene(ls.scene, exact);

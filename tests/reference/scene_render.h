@@ -38,6 +38,14 @@ struct ProceduralScene {
     AnalyticShape shape() const;
 };
 
+// Every SIMD level this CPU runs, scalar first.
+inline std::vector<SimdLevel> supported_levels() {
+    std::vector<SimdLevel> v;
+    for (SimdLevel l : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
+        if (int(l) <= int(detect_simd_level())) v.push_back(l);
+    return v;
+}
+
 // The analytic objects of a loaded scene: object i with shapes[i].
 std::vector<AnalyticObject> analytic_objects(const scene::Scene& scene, const std::vector<AnalyticShape>& shapes);
 
