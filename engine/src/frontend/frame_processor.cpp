@@ -60,19 +60,21 @@ std::size_t vertex_blocks(const DrawWork& w) { return (w.verts.count + kVertices
 
 float* alloc_floats(Arena& arena, std::size_t n) { return arena.allocate_array<float>(n); }
 
-void allocate_outputs(Arena& arena, const DrawState& state, std::size_t vertex_count, ShadedVertices& v) {
+// The arrays a draw's vertex stage writes, as its uniforms and varyings say.
+void allocate_outputs(Arena& arena, const VertexUniforms& u, const VaryingLayout& varyings, std::size_t vertex_count,
+                      ShadedVertices& v) {
     const std::size_t n = padded_vertex_count(vertex_count);
     v.count = vertex_count;
     for (float*& p : v.clip) p = alloc_floats(arena, n);
     for (float*& p : v.front) p = alloc_floats(arena, n);
-    if (state.lighting && state.light_model.two_sided && state.shade_model != ShadeModel::Phong)
+    if (u.two_sided && !u.phong)  // Phong lights back faces in the raster
         for (float*& p : v.back) p = alloc_floats(arena, n);
-    for (int i = 0; i < state.clip_plane_count; ++i) v.clip_dist[i] = alloc_floats(arena, n);
+    for (int i = 0; i < u.clip_plane_count; ++i) v.clip_dist[i] = alloc_floats(arena, n);
     v.outcode = arena.allocate_array<std::uint32_t>(n);
     v.window_x = arena.allocate_array<std::int32_t>(n);
     v.window_y = arena.allocate_array<std::int32_t>(n);
     v.window_z = alloc_floats(arena, n);
-    v.varyings = varying_layout_of(state);
+    v.varyings = varyings;
     for (int i = 0; i < v.varyings.count; ++i) v.varying[i] = alloc_floats(arena, n);
 }
 
@@ -260,7 +262,7 @@ void FrameProcessor::shade_new_draws(FrameWork& fw, std::size_t chunk_begin, std
     for (std::size_t c = chunk_begin; c < chunk_end; ++c) {
         if (fw.chunks[c].index != 0) continue;
         DrawWork& w = fw.work[fw.chunks[c].draw];
-        allocate_outputs(vertex_arenas_[vertex_arena], lit_state(*w.draw), w.draw->mesh.vertex_count, w.verts);
+        allocate_outputs(vertex_arenas_[vertex_arena], w.uniforms, w.setup.varyings, w.draw->mesh.vertex_count, w.verts);
         w.vertex_arena = vertex_arena;
         block_total += vertex_blocks(w);
     }
