@@ -96,70 +96,71 @@ double median(std::vector<double> v) {
     return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// One iteration = one frame with the specialized kernels, then one with
-// DeviceOptions::generic_kernels, each timed alone (alternating, so a change
-// of load on the machine hits both alike). Counters: the medians and their ratio.
+// Frames of `frame` on a Device with options `a` and one with `b`: one
+// iteration = one frame on each, timed alone (alternating, so a change of
+// load on the machine hits both alike), after a warm-up frame that sizes the
+// frame arenas. Medians of the frame times; the stats of the warm-up frames.
+struct AlternatingFrames {
+    double a_ms = 0, b_ms = 0;
+    FrameStats a_stats, b_stats;
+};
+AlternatingFrames time_alternating(benchmark::State& state, const scene::Scene& s, const Frame& frame,
+                                   const DeviceOptions& a, const DeviceOptions& b) {
+    Device da(a), db(b);
+    Framebuffer fa(s.width, s.height), fb(s.width, s.height);
+    AlternatingFrames r;
+    da.submit(frame, fa, &r.a_stats).wait();
+    db.submit(frame, fb, &r.b_stats).wait();
+    std::vector<double> ms_a, ms_b;
+    auto timed = [&](Device& d, Framebuffer& target) {
+        const auto t0 = std::chrono::steady_clock::now();
+        d.submit(frame, target).wait();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    for (auto _ : state) {
+        ms_a.push_back(timed(da, fa));
+        ms_b.push_back(timed(db, fb));
+    }
+    r.a_ms = median(ms_a);
+    r.b_ms = median(ms_b);
+    return r;
+}
+
+// "kernels of x | kernels of y": the variants that actually ran.
+void label_pair(benchmark::State& state, const FrameStats& x, const FrameStats& y) {
+    if (!x.draw_kernels.empty() && !y.draw_kernels.empty())
+        state.SetLabel(x.draw_kernels.front() + " | " + y.draw_kernels.front());
+}
+
+// The specialized kernels against DeviceOptions::generic_kernels.
 void BM_Specialization(benchmark::State& state, const std::string& name) {
     const scene::Scene* s = load_or_skip(state, name);
     if (!s) return;
-    const Frame frame = directional_diffuse_frame(*s);
     DeviceOptions o;
     o.threads = static_cast<int>(state.range(0));
-    Device specialized(o);
-    o.generic_kernels = true;
-    Device generic(o);
-    Framebuffer fb_s(s->width, s->height), fb_g(s->width, s->height);
-    FrameStats stats_s, stats_g;
-    specialized.submit(frame, fb_s, &stats_s).wait();  // warm-up: sizes the frame arenas
-    generic.submit(frame, fb_g, &stats_g).wait();
-    std::vector<double> ms_s, ms_g;
-    auto timed = [](Device& d, const Frame& f, Framebuffer& fb) {
-        const auto t0 = std::chrono::steady_clock::now();
-        d.submit(f, fb).wait();
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    };
-    for (auto _ : state) {
-        ms_s.push_back(timed(specialized, frame, fb_s));
-        ms_g.push_back(timed(generic, frame, fb_g));
-    }
-    state.counters["specialized_ms"] = median(ms_s);
-    state.counters["generic_ms"] = median(ms_g);
-    state.counters["speedup"] = median(ms_g) / median(ms_s);
-    state.counters["triangles"] = static_cast<double>(stats_s.triangles_in);
-    if (!stats_s.draw_kernels.empty() && !stats_g.draw_kernels.empty())
-        state.SetLabel(stats_s.draw_kernels.front() + " | " + stats_g.draw_kernels.front());
+    DeviceOptions generic = o;
+    generic.generic_kernels = true;
+    const AlternatingFrames r = time_alternating(state, *s, directional_diffuse_frame(*s), o, generic);
+    state.counters["specialized_ms"] = r.a_ms;
+    state.counters["generic_ms"] = r.b_ms;
+    state.counters["speedup"] = r.b_ms / r.a_ms;
+    state.counters["triangles"] = static_cast<double>(r.a_stats.triangles_in);
+    label_pair(state, r.a_stats, r.b_stats);
 }
 
-// One iteration = one frame with the default options, then one with the
-// knob set, alternating like BM_Specialization.
+// The default options against one speed knob set.
 void BM_Knob(benchmark::State& state, const std::string& name, void (*set_knob)(DeviceOptions&)) {
     const scene::Scene* s = load_or_skip(state, name);
     if (!s) return;
-    const Frame frame = s->make_frame();
     DeviceOptions o;
     o.threads = static_cast<int>(state.range(0));
-    Device plain(o);
-    set_knob(o);
-    Device knob(o);
-    Framebuffer fb_p(s->width, s->height), fb_k(s->width, s->height);
-    FrameStats stats_p, stats_k;
-    plain.submit(frame, fb_p, &stats_p).wait();  // warm-up
-    knob.submit(frame, fb_k, &stats_k).wait();
-    std::vector<double> ms_p, ms_k;
-    auto timed = [](Device& d, const Frame& f, Framebuffer& fb) {
-        const auto t0 = std::chrono::steady_clock::now();
-        d.submit(f, fb).wait();
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    };
-    for (auto _ : state) {
-        ms_p.push_back(timed(plain, frame, fb_p));
-        ms_k.push_back(timed(knob, frame, fb_k));
-    }
-    state.counters["default_ms"] = median(ms_p);
-    state.counters["knob_ms"] = median(ms_k);
-    state.counters["speedup"] = median(ms_p) / median(ms_k);
-    if (!stats_p.draw_kernels.empty() && !stats_k.draw_kernels.empty())
-        state.SetLabel(stats_p.draw_kernels.front() + " | " + stats_k.draw_kernels.front());
+    DeviceOptions knob = o;
+    set_knob(knob);
+    const AlternatingFrames r = time_alternating(state, *s, s->make_frame(), o, knob);
+    state.counters["default_ms"] = r.a_ms;
+    state.counters["knob_ms"] = r.b_ms;
+    state.counters["speedup"] = r.a_ms / r.b_ms;
+    label_pair(state, r.a_stats, r.b_stats);
 }
 
 void register_all() {
