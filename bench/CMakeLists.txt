@@ -20,6 +20,8 @@ tessera_bench(tessera_bench_vertex vertex_bench.cpp)
 target_link_libraries(tessera_bench_vertex PRIVATE tessera_engine_internal)
 tessera_bench(tessera_bench_setup setup_bench.cpp)
 target_link_libraries(tessera_bench_setup PRIVATE tessera_engine_internal)
+# Its vertices, grid and chunked setup are the raster tests' (tests/support, header-only).
+target_include_directories(tessera_bench_setup PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # tessera and Mesa's llvmpipe (OSMesa) on the same scenes and thread counts.
 find_package(PkgConfig)

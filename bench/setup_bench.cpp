@@ -12,11 +12,8 @@
 //                      homogeneous clipping against an x or a y plane
 // Counters: triangles, drawn and clipped (FrameStats) of one frame.
 #include "bench_common.h"
-
-#include "binner/frame_bins.h"
-#include "setup/draw_setup.h"
-#include "setup/window_vertices.h"
-#include "vertex/shaded_vertices.h"
+#include "support/grid_indices.h"
+#include "support/vertex_soup.h"
 
 #include <benchmark/benchmark.h>
 #include <glm/glm.hpp>
@@ -33,22 +30,11 @@ using namespace tessera;
 constexpr int kWidth = 1920, kHeight = 1080;
 constexpr std::size_t kChunk = 2048;
 
-// Owned SoA shaded vertices (front colors only, no clip distances).
+// Shaded vertices (front colors only, no clip distances) and their indices.
 struct Soup {
-    std::vector<float> a[8];
+    test::VertexSoup verts;
     std::vector<std::uint32_t> indices;
-    void add(glm::vec4 clip, glm::vec4 color) {
-        for (int i = 0; i < 4; ++i) a[i].push_back(clip[i]), a[4 + i].push_back(color[i]);
-    }
-    std::size_t count() const { return a[0].size(); }
-    detail::ShadedVertices view() {
-        const std::size_t n = count();
-        for (auto& v : a) v.resize(detail::padded_vertex_count(n), 0.0f);
-        detail::ShadedVertices s;
-        s.count = n;
-        for (int i = 0; i < 4; ++i) s.clip[i] = a[i].data(), s.front[i] = a[4 + i].data();
-        return s;
-    }
+    void add(glm::vec4 clip, glm::vec4 color) { verts.add(clip, color); }
 };
 
 glm::vec4 window_to_clip(float xw, float yw, float w) {
@@ -64,11 +50,7 @@ Soup grid(int cell) {
         for (int i = 0; i <= nx; ++i)
             s.add(window_to_clip(float(i * cell) + 0.3f, float(j * cell) + 0.2f, 1.0f + 0.001f * float(i)),
                   color_of(std::size_t(i + j)));
-    auto at = [&](int i, int j) { return std::uint32_t(j * (nx + 1) + i); };
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-            for (std::uint32_t v : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)})
-                s.indices.push_back(v);
+    s.indices = test::grid_indices(nx, ny);
     return s;
 }
 
@@ -113,25 +95,18 @@ Soup clip_guard() {
 
 void BM_Setup(benchmark::State& state, Soup (*make)()) {
     Soup soup = make();
-    detail::ShadedVertices verts = soup.view();
+    detail::ShadedVertices verts = soup.verts.view();
     // The per-vertex half of setup (outcodes, window positions), as the
     // frame runs it after vertex shading: part of the timed work.
-    const std::size_t padded = detail::padded_vertex_count(verts.count);
-    std::vector<std::uint32_t> outcode(padded);
-    std::vector<std::int32_t> window_x(padded), window_y(padded);
-    std::vector<float> window_z(padded);
-    verts.outcode = outcode.data();
-    verts.window_x = window_x.data();
-    verts.window_y = window_y.data();
-    verts.window_z = window_z.data();
+    test::WindowVertexArrays window;
+    window.attach(verts);
     const detail::WindowVerticesFn window_vertices = detail::window_vertices_for(detect_simd_level());
     const detail::WindowParams window_params = detail::make_window_params(0, kWidth, kHeight);
     detail::DrawSetup draw;
     draw.primitives.primitive = Primitive::Triangles;
     draw.primitives.indices = soup.indices.empty() ? nullptr : soup.indices.data();
-    draw.primitives.element_count = soup.indices.empty() ? soup.count() : soup.indices.size();
+    draw.primitives.element_count = soup.indices.empty() ? verts.count : soup.indices.size();
     const std::size_t triangles = detail::primitive_count(draw.primitives);
-    const std::size_t chunks = (triangles + kChunk - 1) / kChunk;
 
     detail::FrameBins bins;
     FrameStats stats;
@@ -139,9 +114,7 @@ void BM_Setup(benchmark::State& state, Soup (*make)()) {
         stats = FrameStats{};
         window_vertices(window_params, 0, verts.count, verts);
         bins.begin_frame(detail::TargetInfo{kWidth, kHeight, 64});
-        const std::size_t first = bins.add_chunks(chunks);
-        for (std::size_t c = 0; c < chunks; ++c)
-            bins.setup_chunk(first + c, draw, verts, c * kChunk, std::min(triangles, (c + 1) * kChunk), stats);
+        test::setup_in_chunks(bins, draw, verts, kChunk, stats);
         bins.finish_binning();
         benchmark::DoNotOptimize(bins.tile_load(0));
     };

@@ -4,6 +4,9 @@
 // scenes) for every thread count and tile size; draw order, clears, early
 // depth rejection, points, lines, fog and stats survive the batch
 // boundaries; the bins of one batch stay near the budget.
+#include "support/expect_stats.h"
+#include "support/grid_indices.h"
+
 #include <tessera/tessera.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -54,12 +57,7 @@ Geometry grid(int n, float lo, float hi, std::mt19937& rng) {
             g.positions.emplace_back(x, y, 0.6f * u(rng) - 0.3f, 1.0f);
             g.colors.emplace_back(u(rng), u(rng), u(rng), 0.3f + 0.6f * u(rng));
         }
-    for (std::uint32_t j = 0; j < std::uint32_t(n); ++j)
-        for (std::uint32_t i = 0; i < std::uint32_t(n); ++i) {
-            const std::uint32_t a = j * std::uint32_t(n + 1) + i, b = a + 1, c = a + std::uint32_t(n) + 2,
-                                d = a + std::uint32_t(n) + 1;
-            for (std::uint32_t k : {a, b, c, a, c, d}) g.indices.push_back(k);
-        }
+    g.indices = test::grid_indices(n, n);
     return g;
 }
 
@@ -190,11 +188,7 @@ DeviceOptions options(int threads, int tile, std::size_t budget) {
 
 void expect_same_stats(const FrameStats& a, const FrameStats& b) {
     EXPECT_EQ(a.triangles_in, b.triangles_in);
-    EXPECT_EQ(a.triangles_dropped, b.triangles_dropped);
-    EXPECT_EQ(a.triangles_culled, b.triangles_culled);
-    EXPECT_EQ(a.triangles_clipped, b.triangles_clipped);
-    EXPECT_EQ(a.triangles_rejected, b.triangles_rejected);
-    EXPECT_EQ(a.triangles_drawn, b.triangles_drawn);
+    test::expect_same_triangle_counts(a, b);
     EXPECT_EQ(a.pixels_shaded, b.pixels_shaded);
     EXPECT_EQ(a.draws_rejected, b.draws_rejected);
     EXPECT_EQ(a.draw_kernels, b.draw_kernels);

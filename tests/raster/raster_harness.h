@@ -1,11 +1,9 @@
 // White-box harness for the setup/binner/raster stages: shaded vertices
-// built by hand, run through FrameBins and rasterize_tile into a Framebuffer.
+// built by hand (support/vertex_soup.h), run through FrameBins and
+// rasterize_tile into a Framebuffer.
 #pragma once
 
-#include "binner/frame_bins.h"
-#include "setup/draw_setup.h"
-#include "setup/window_vertices.h"
-#include "vertex/shaded_vertices.h"
+#include "support/vertex_soup.h"
 
 #include <tessera/device.h>
 #include <tessera/framebuffer.h>
@@ -19,44 +17,6 @@
 #include <vector>
 
 namespace tessera::test {
-
-// Shaded vertices of one draw, owned (SoA, padded as the contract asks).
-struct VertexSoup {
-    std::vector<float> a[4 + 4 + 4 + kMaxClipPlanes];  // clip xyzw, front rgba, back rgba, clip distances
-    bool two_sided = false;
-    int planes = 0;
-    std::size_t count = 0;
-
-    std::uint32_t add(glm::vec4 clip, glm::vec4 front, glm::vec4 back = glm::vec4(0),
-                      std::array<float, kMaxClipPlanes> dist = {}) {
-        for (int i = 0; i < 4; ++i) {
-            a[i].push_back(clip[i]);
-            a[4 + i].push_back(front[i]);
-            a[8 + i].push_back(back[i]);
-        }
-        for (int i = 0; i < kMaxClipPlanes; ++i) a[12 + i].push_back(dist[std::size_t(i)]);
-        return std::uint32_t(count++);
-    }
-    // A vertex given in window pixels (x_w, y_w) and depth z_w, with clip w.
-    std::uint32_t add_window(float xw, float yw, float zw, float w, int width, int height, glm::vec4 color) {
-        const float x = (xw / (float(width) * 0.5f) - 1.0f) * w;
-        const float y = (yw / (float(height) * 0.5f) - 1.0f) * w;
-        return add({x, y, (2.0f * zw - 1.0f) * w, w}, color);
-    }
-    detail::ShadedVertices view() {
-        const std::size_t n = detail::padded_vertex_count(count);
-        for (auto& v : a) v.resize(std::max<std::size_t>(n, 1), 0.0f);
-        detail::ShadedVertices s;
-        s.count = count;
-        for (int i = 0; i < 4; ++i) {
-            s.clip[i] = a[i].data();
-            s.front[i] = a[4 + i].data();
-            s.back[i] = two_sided ? a[8 + i].data() : nullptr;
-        }
-        for (int i = 0; i < planes; ++i) s.clip_dist[i] = a[12 + i].data();
-        return s;
-    }
-};
 
 struct TestDraw {
     VertexSoup* verts = nullptr;
@@ -82,24 +42,13 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
     FrameStats stats;
     std::vector<detail::ShadedVertices> views;
     views.reserve(draws.size());
-    struct WindowStorage {
-        std::vector<std::uint32_t> code;
-        std::vector<std::int32_t> x, y;
-        std::vector<float> z;
-    };
-    std::vector<WindowStorage> window_storage(draws.size());
+    std::vector<WindowVertexArrays> window_arrays(draws.size());
     for (std::size_t d = 0; d < draws.size(); ++d) {
         TestDraw& td = draws[d];
         views.push_back(td.verts->view());
         if (o.window_vertices) {
             detail::ShadedVertices& v = views.back();
-            const std::size_t n = std::max<std::size_t>(detail::padded_vertex_count(v.count), 1);
-            WindowStorage& ws = window_storage[d];
-            ws.code.resize(n), ws.x.resize(n), ws.y.resize(n), ws.z.resize(n);
-            v.outcode = ws.code.data();
-            v.window_x = ws.x.data();
-            v.window_y = ws.y.data();
-            v.window_z = ws.z.data();
+            window_arrays[d].attach(v);
             const SimdLevel level = o.level == SimdLevel::Auto ? detect_simd_level() : o.level;
             detail::window_vertices_for(level)(
                 detail::make_window_params(td.verts->planes, fb.width(), fb.height(), td.setup.subpixel_bits), 0,
@@ -110,12 +59,7 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
         td.setup.clip_plane_count = td.verts->planes;
         td.setup.primitives.indices = td.indices.empty() ? nullptr : td.indices.data();
         td.setup.primitives.element_count = td.indices.empty() ? td.verts->count : td.indices.size();
-        const std::size_t tris = detail::primitive_count(td.setup.primitives);
-        const std::size_t chunks = (tris + o.chunk_triangles - 1) / o.chunk_triangles;
-        const std::size_t first = bins.add_chunks(chunks);
-        for (std::size_t c = 0; c < chunks; ++c)
-            bins.setup_chunk(first + c, td.setup, views.back(), c * o.chunk_triangles,
-                             std::min(tris, (c + 1) * o.chunk_triangles), stats);
+        setup_in_chunks(bins, td.setup, views.back(), o.chunk_triangles, stats);
     }
     const int tiles = bins.tiles_x() * bins.tiles_y();
     for (int i = 0; i < tiles; ++i)

@@ -4,6 +4,7 @@
 // positions (the clip path). Both must give the same records and counts,
 // at every SIMD level, for every kind of triangle.
 #include "raster_harness.h"
+#include "support/expect_stats.h"
 
 #include "setup/primitive_setup.h"
 #include "setup/window_vertices.h"
@@ -120,14 +121,8 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
 
     detail::ShadedVertices slow = soup.view();
     detail::ShadedVertices fast = slow;
-    const std::size_t n = detail::padded_vertex_count(slow.count);
-    std::vector<std::uint32_t> code(n);
-    std::vector<std::int32_t> wx(n), wy(n);
-    std::vector<float> wz(n);
-    fast.outcode = code.data();
-    fast.window_x = wx.data();
-    fast.window_y = wy.data();
-    fast.window_z = wz.data();
+    test::WindowVertexArrays window;
+    window.attach(fast);
     detail::window_vertices_for(level)(detail::make_window_params(c.planes, kW, kH, c.subpixel_bits), 0, fast.count,
                                        fast);
 
@@ -144,11 +139,7 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
         records += std::size_t(ns);
         if (::testing::Test::HasFailure()) FAIL() << "triangle " << t;
     }
-    EXPECT_EQ(s_slow.triangles_dropped, s_fast.triangles_dropped);
-    EXPECT_EQ(s_slow.triangles_culled, s_fast.triangles_culled);
-    EXPECT_EQ(s_slow.triangles_clipped, s_fast.triangles_clipped);
-    EXPECT_EQ(s_slow.triangles_rejected, s_fast.triangles_rejected);
-    EXPECT_EQ(s_slow.triangles_drawn, s_fast.triangles_drawn);
+    test::expect_same_triangle_counts(s_slow, s_fast);
     // The mix really has every kind of triangle.
     EXPECT_GT(s_fast.triangles_dropped, 0u);
     EXPECT_GT(s_fast.triangles_rejected, 0u);
@@ -184,14 +175,8 @@ TEST(SetupPaths, WindowVerticesAreBitIdenticalAcrossLevels) {
     std::vector<std::vector<std::uint32_t>> out;
     for (SimdLevel level : test::supported_levels()) {
         detail::ShadedVertices v = soup.view();
-        const std::size_t n = detail::padded_vertex_count(v.count);
-        std::vector<std::uint32_t> code(n);
-        std::vector<std::int32_t> wx(n), wy(n);
-        std::vector<float> wz(n);
-        v.outcode = code.data();
-        v.window_x = wx.data();
-        v.window_y = wy.data();
-        v.window_z = wz.data();
+        test::WindowVertexArrays window;
+        window.attach(v);
         // Two calls over blocks, as the frame does.
         const detail::WindowParams p = detail::make_window_params(3, 1920, 1080);
         detail::window_vertices_for(level)(p, 0, 2048, v);
@@ -199,8 +184,8 @@ TEST(SetupPaths, WindowVerticesAreBitIdenticalAcrossLevels) {
         std::vector<std::uint32_t> all;
         for (std::size_t i = 0; i < v.count; ++i) {
             std::uint32_t zbits;
-            std::memcpy(&zbits, &wz[i], 4);
-            all.insert(all.end(), {code[i], std::uint32_t(wx[i]), std::uint32_t(wy[i]), zbits});
+            std::memcpy(&zbits, &window.z[i], 4);
+            all.insert(all.end(), {window.outcode[i], std::uint32_t(window.x[i]), std::uint32_t(window.y[i]), zbits});
         }
         out.push_back(all);
     }
