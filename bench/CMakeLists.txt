@@ -24,19 +24,12 @@ target_link_libraries(tessera_bench_setup PRIVATE tessera_engine_internal)
 target_include_directories(tessera_bench_setup PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # tessera and Mesa's llvmpipe (OSMesa) on the same scenes and thread counts.
-find_package(PkgConfig)
-if(PKG_CONFIG_FOUND)
-  pkg_check_modules(TESSERA_BENCH_OSMESA IMPORTED_TARGET osmesa)
-endif()
-find_path(TESSERA_BENCH_GL_INCLUDE_DIR GL/gl.h)
-if(TARGET PkgConfig::TESSERA_BENCH_OSMESA AND TESSERA_BENCH_GL_INCLUDE_DIR)
-  # The GL state replay is the conformance oracle's (compiled here too, so the
-  # benchmark builds without the tests).
-  tessera_bench(tessera_bench_vs_llvmpipe llvmpipe_compare.cpp gl_player.cpp
-    ${PROJECT_SOURCE_DIR}/tests/conformance/gl_replay.cpp)
-  target_include_directories(tessera_bench_vs_llvmpipe PRIVATE ${TESSERA_BENCH_GL_INCLUDE_DIR}
-    ${PROJECT_SOURCE_DIR}/tests/conformance)
-  target_link_libraries(tessera_bench_vs_llvmpipe PRIVATE PkgConfig::TESSERA_BENCH_OSMESA)
+# The GL state replay is the conformance oracle's library (defined here too
+# when the tests are not built).
+include(${PROJECT_SOURCE_DIR}/tests/conformance/tessera_gl_replay.cmake)
+if(TARGET tessera_gl_replay)
+  tessera_bench(tessera_bench_vs_llvmpipe llvmpipe_compare.cpp gl_player.cpp)
+  target_link_libraries(tessera_bench_vs_llvmpipe PRIVATE tessera_gl_replay)
 else()
   message(STATUS "OSMesa not found: tessera_bench_vs_llvmpipe is not built")
 endif()

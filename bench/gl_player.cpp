@@ -2,12 +2,9 @@
 
 #include "gl_replay.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
-#include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <string>
 
 namespace tessera::bench {
 
@@ -45,20 +42,11 @@ GLuint upload(GLenum target, const std::vector<T>& data) {
 
 struct GlPlayer::Impl {
     const Scene& scene;
-    int width, height;  // the scene's, kept for the destructor
-    OSMesaContext ctx = nullptr;
-    std::vector<std::uint8_t> winsys;
+    std::optional<MesaContext> context;  // before the GL objects: destroyed after them
     std::optional<Fbo> fbo;
     std::vector<Buffers> buffers;
-    std::string renderer;
 
-    explicit Impl(const Scene& s) : scene(s), width(s.width), height(s.height) {}
-
-    void make_current() {
-        if (OSMesaGetCurrentContext() == ctx) return;
-        if (!OSMesaMakeCurrent(ctx, winsys.data(), GL_UNSIGNED_BYTE, width, height))
-            throw GlPlayerError("OSMesaMakeCurrent failed");
-    }
+    explicit Impl(const Scene& s) : scene(s) {}
 
     void upload_meshes() {
         for (const Object& obj : scene.objects) {
@@ -114,51 +102,31 @@ GlPlayer::GlPlayer(const Scene& scene, int threads) : impl_(std::make_unique<Imp
     if (w < 1 || h < 1 || w > 16384 || h > 16384) throw GlPlayerError("GlPlayer: bad image size");
     setenv("GALLIUM_DRIVER", "llvmpipe", 1);
     if (threads >= 0) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-    impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!impl_->ctx) throw GlPlayerError("OSMesaCreateContextAttribs failed");
-    impl_->winsys.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    impl_->make_current();
-    gl.load();
-    const char* r = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
-    impl_->renderer = r ? r : "(null)";
-    if (impl_->renderer.find("llvmpipe") == std::string::npos)
-        throw GlPlayerError("GL_RENDERER is \"" + impl_->renderer + "\", not llvmpipe");
+    impl_->context.emplace(w, h, "GlPlayer");
+    impl_->context->require_driver("llvmpipe");
     impl_->fbo.emplace(w, h);
     impl_->upload_meshes();
     gl.Finish();
 }
 
 GlPlayer::~GlPlayer() {
-    if (!impl_->ctx) return;
+    if (!impl_->context) return;
     try {
-        impl_->make_current();
+        impl_->context->make_current();
         for (Buffers& b : impl_->buffers)
             for (GLuint* id : {&b.position, &b.normal, &b.color, &b.index})
                 if (*id) gl.DeleteBuffers(1, id);
         impl_->fbo.reset();
     } catch (const GlPlayerError&) {
     }
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(impl_->ctx);
 }
 
 void GlPlayer::draw_frame() {
     Impl& p = *impl_;
-    p.make_current();
+    p.context->make_current();
     const Scene& scene = p.scene;
     gl.BindFramebuffer(GL_FRAMEBUFFER, p.fbo->fbo);
-    gl.Viewport(0, 0, scene.width, scene.height);
-    gl.DepthRange(0.0, 1.0);
-    gl.Disable(GL_DITHER);
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.DepthMask(GL_TRUE);
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    const glm::vec4 cc = glm::clamp(scene.clear_color, 0.0f, 1.0f);
-    gl.ClearColor(cc.r, cc.g, cc.b, cc.a);
-    gl.ClearDepth(scene.clear_depth);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    clear_frame(scene);
     setup_lights(scene);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         setup_object_state(scene.objects[i]);
@@ -169,17 +137,11 @@ void GlPlayer::draw_frame() {
 
 std::vector<std::uint8_t> GlPlayer::read_rgba8_top_down() {
     Impl& p = *impl_;
-    p.make_current();
-    const int w = p.scene.width, h = p.scene.height;
-    const std::size_t row = static_cast<std::size_t>(w) * 4;
-    std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(h));
+    p.context->make_current();
     gl.BindFramebuffer(GL_FRAMEBUFFER, p.fbo->fbo);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-    check_gl("reading pixels");
-    return flip_rows(bottom_up, h);
+    return glreplay::read_rgba8_top_down(p.scene.width, p.scene.height);
 }
 
-const std::string& GlPlayer::renderer() const { return impl_->renderer; }
+const std::string& GlPlayer::renderer() const { return impl_->context->renderer(); }
 
 }  // namespace tessera::bench

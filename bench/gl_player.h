@@ -5,7 +5,8 @@
 // (GL 1.5, entry points from OSMesaGetProcAddress) and then draws frames
 // from them as often as asked.
 //
-// The state translation is the oracle's own (tests/conformance/gl_replay.h:
+// The context, clear, read-back and state translation are the oracle's own
+// (tests/conformance/gl_replay.h, library tessera_gl_replay:
 // framebuffer object with RGBA8 color and 32-bit float depth, lights through
 // the view matrix, modelview = view * model). Refused (GlPlayerError): textures, fog, alpha test,
 // scissor, points and lines (the benchmark scenes use none).

@@ -12,12 +12,14 @@ find_package(nlohmann_json REQUIRED)
 # build and run before those exist.
 # The image metrics live in tests/reference (shared with the accuracy report).
 include(${PROJECT_SOURCE_DIR}/tests/reference/tessera_reference.cmake)
-add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp gl_replay.cpp)
+# The GL replay itself is shared with bench/gl_player.cpp.
+include(${CMAKE_CURRENT_SOURCE_DIR}/tessera_gl_replay.cmake)
+add_library(tessera_osmesa_oracle STATIC osmesa_oracle.cpp)
 target_include_directories(tessera_osmesa_oracle
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine/include
   PRIVATE ${TESSERA_GL_INCLUDE_DIR} ${TESSERA_OSMESA_INCLUDE_DIR})
 target_link_libraries(tessera_osmesa_oracle PUBLIC glm::glm TBB::tbb tessera_image_compare
-  PRIVATE PkgConfig::OSMESA OpenImageIO::OpenImageIO)
+  PRIVATE tessera_gl_replay PkgConfig::OSMESA OpenImageIO::OpenImageIO)
 tessera_warnings(tessera_osmesa_oracle)
 
 # The oracle checks itself, and documents llvmpipe's rasterization facts.

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace tessera::glreplay {
 
@@ -165,6 +166,65 @@ void setup_object_state(const Object& obj) {
         break;
     }
     check_gl("setting up object state");
+}
+
+MesaContext::MesaContext(int width, int height, std::string who)
+    : width_(width), height_(height), who_(std::move(who)) {
+    const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                           OSMESA_ACCUM_BITS, 0,           OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
+                           0};
+    ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!ctx_) throw GlReplayError(who_ + ": OSMesaCreateContextAttribs failed");
+    winsys_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+    try {
+        make_current();
+        gl.load();
+    } catch (...) {
+        OSMesaDestroyContext(ctx_);
+        throw;
+    }
+    const char* renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+    const char* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+    renderer_ = renderer ? renderer : "(null)";
+    version_ = version ? version : "(null)";
+}
+
+MesaContext::~MesaContext() {
+    if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx_);
+}
+
+void MesaContext::make_current() {
+    if (OSMesaGetCurrentContext() == ctx_) return;
+    if (!OSMesaMakeCurrent(ctx_, winsys_.data(), GL_UNSIGNED_BYTE, width_, height_))
+        throw GlReplayError(who_ + ": OSMesaMakeCurrent failed");
+}
+
+void MesaContext::require_driver(const std::string& driver) const {
+    if (renderer_.find(driver) == std::string::npos)
+        throw GlReplayError(who_ + ": GL_RENDERER is \"" + renderer_ + "\", not " + driver +
+                            " (Mesa reads GALLIUM_DRIVER once per process)");
+}
+
+void clear_frame(const Scene& scene) {
+    gl.Viewport(0, 0, scene.width, scene.height);
+    gl.DepthRange(0.0, 1.0);
+    gl.Disable(GL_DITHER);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.DepthMask(GL_TRUE);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    const glm::vec4 cc = glm::clamp(scene.clear_color, 0.0f, 1.0f);
+    gl.ClearColor(cc.r, cc.g, cc.b, cc.a);
+    gl.ClearDepth(scene.clear_depth);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+std::vector<std::uint8_t> read_rgba8_top_down(int width, int height) {
+    std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    check_gl("reading pixels");
+    return flip_rows(bottom_up, height);
 }
 
 Fbo::Fbo(int w, int h) {

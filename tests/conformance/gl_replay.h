@@ -1,6 +1,7 @@
 // Mesa through OSMesa, shared by the conformance oracle (osmesa_oracle.h)
 // and the llvmpipe benchmark (bench/gl_player.h): the table of GL entry
-// points and the fixed-function replay of a tessera Scene's state.
+// points, the context, the frame's clear and read-back, and the
+// fixed-function replay of a tessera Scene's state.
 //
 // Every entry point comes from OSMesaGetProcAddress rather than being linked
 // by name: tessera's GL ES facade (libtessera_gles1) defines gl* symbols of
@@ -18,6 +19,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 namespace tessera::glreplay {
@@ -58,6 +61,37 @@ void setup_lights(const scene::Scene& scene);
 // culling, depth and blending of one object.
 void setup_object_state(const scene::Object& obj);
 
+// An OSMesa context (RGBA, compatibility profile) made current on a
+// window-system buffer of the image's size, which only makes it current:
+// drawing goes to an Fbo. Loads `gl`. Errors are GlReplayErrors starting
+// with `who`. Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once per process,
+// when the first context is made: set them before.
+class MesaContext {
+public:
+    MesaContext(int width, int height, std::string who);
+    ~MesaContext();  // releases the context if current, destroys it
+    MesaContext(const MesaContext&) = delete;
+    MesaContext& operator=(const MesaContext&) = delete;
+
+    void make_current();  // nothing to do when it is current already
+    // Throws unless GL_RENDERER names `driver` ("llvmpipe", "softpipe").
+    void require_driver(const std::string& driver) const;
+    const std::string& renderer() const { return renderer_; }  // glGetString(GL_RENDERER)
+    const std::string& version() const { return version_; }    // glGetString(GL_VERSION)
+
+private:
+    OSMesaContext ctx_ = nullptr;
+    int width_, height_;
+    std::string who_;
+    std::vector<std::uint8_t> winsys_;
+    std::string renderer_, version_;
+};
+
+// The start of a frame into the bound framebuffer: viewport = the whole
+// image, depth range [0, 1], no dither or scissor, every mask on, color and
+// depth cleared to the scene's.
+void clear_frame(const scene::Scene& scene);
+
 // A framebuffer object with tessera's formats: RGBA8 color, float depth.
 struct Fbo {
     GLuint fbo = 0, color = 0, depth = 0;
@@ -77,5 +111,9 @@ std::vector<T> flip_rows(const std::vector<T>& in, int h) {
                     out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(h - 1 - y) * row));
     return out;
 }
+
+// The bound framebuffer's width*height RGBA8 pixels, top row first (the
+// order of Framebuffer::read_rgba8_top_down).
+std::vector<std::uint8_t> read_rgba8_top_down(int width, int height);
 
 }  // namespace tessera::glreplay

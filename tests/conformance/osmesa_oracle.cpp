@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
 #include <string>
 
 namespace tessera::conformance {
@@ -165,10 +164,6 @@ void draw_mesh(const tessera::scene::MeshData& m, const std::vector<glm::vec4>& 
     check_gl("drawing a mesh");
 }
 
-struct ContextDeleter {
-    void operator()(osmesa_context* c) const { OSMesaDestroyContext(c); }
-};
-
 }  // namespace
 
 std::vector<std::uint8_t> render_with_osmesa(const Scene& scene, const OsmesaOptions& options,
@@ -190,65 +185,32 @@ std::vector<std::uint8_t> render_with_osmesa(const Scene& scene, const OsmesaOpt
     }
     if (options.threads >= 0) setenv("LP_NUM_THREADS", std::to_string(options.threads).c_str(), 1);
 
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS,   0,           OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
-                           0};
-    std::unique_ptr<osmesa_context, ContextDeleter> ctx(OSMesaCreateContextAttribs(attribs, nullptr));
-    if (!ctx) throw OracleError("OSMesa oracle: OSMesaCreateContextAttribs failed");
-    // The window-system buffer only makes the context current; drawing goes
-    // to the framebuffer object.
-    std::vector<std::uint8_t> winsys(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    if (!OSMesaMakeCurrent(ctx.get(), winsys.data(), GL_UNSIGNED_BYTE, w, h))
-        throw OracleError("OSMesa oracle: OSMesaMakeCurrent failed");
-    gl.load();
+    MesaContext context(w, h, "OSMesa oracle");
+    if (info) *info = {context.renderer(), context.version(), {}};
+    context.require_driver(options.driver);
 
-    const char* renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
-    const char* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
-    const std::string renderer_s = renderer ? renderer : "(null)";
-    if (info) *info = {renderer_s, version ? version : "(null)", {}};
-    if (renderer_s.find(options.driver) == std::string::npos)
-        throw OracleError("OSMesa oracle: GL_RENDERER is \"" + renderer_s + "\", not " + options.driver +
-                          " (Mesa reads GALLIUM_DRIVER once per process)");
+    // Declared after the context: destroyed before it.
+    Fbo fbo(w, h);
+    clear_frame(scene);
+    check_gl("clearing");
 
-    std::vector<std::uint8_t> pixels;
-    {
-        Fbo fbo(w, h);
-        gl.Viewport(0, 0, w, h);
-        gl.DepthRange(0.0, 1.0);
-        gl.Disable(GL_DITHER);
-        gl.Disable(GL_SCISSOR_TEST);
-        gl.DepthMask(GL_TRUE);
-        gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        const glm::vec4 cc = glm::clamp(scene.clear_color, 0.0f, 1.0f);
-        gl.ClearColor(cc.r, cc.g, cc.b, cc.a);
-        gl.ClearDepth(scene.clear_depth);
-        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        check_gl("clearing");
-
-        setup_lights(scene);
-        for (const Object& obj : scene.objects) {
-            setup_object_state(obj);
-            setup_object_extras(obj);
-            const GLuint texture = setup_texture(obj);
-            draw_mesh(obj.mesh, positions_for_gl(obj, scene));
-            if (texture) gl.DeleteTextures(1, &texture);
-        }
-        gl.Finish();
-
-        std::vector<std::uint8_t> bottom_up(winsys.size());
-        gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-        gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-        check_gl("reading pixels");
-        // GL rows are bottom row first; the result is top row first.
-        pixels = flip_rows(bottom_up, h);
-        if (options.read_depth && info) {
-            std::vector<float> depth(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-            gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-            check_gl("reading depth");
-            info->depth = flip_rows(depth, h);
-        }
+    setup_lights(scene);
+    for (const Object& obj : scene.objects) {
+        setup_object_state(obj);
+        setup_object_extras(obj);
+        const GLuint texture = setup_texture(obj);
+        draw_mesh(obj.mesh, positions_for_gl(obj, scene));
+        if (texture) gl.DeleteTextures(1, &texture);
     }
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    gl.Finish();
+
+    std::vector<std::uint8_t> pixels = read_rgba8_top_down(w, h);
+    if (options.read_depth && info) {
+        std::vector<float> depth(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+        check_gl("reading depth");
+        info->depth = flip_rows(depth, h);
+    }
     return pixels;
 }
 
