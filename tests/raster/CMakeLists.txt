@@ -8,3 +8,4 @@ tessera_test(raster_determinism_test SOURCES determinism_test.cpp LIBS tessera_e
 tessera_test(raster_hierarchical_test SOURCES hierarchical_test.cpp LIBS tessera_engine_internal)
 tessera_test(raster_setup_paths_test SOURCES setup_paths_test.cpp LIBS tessera_engine_internal)
 tessera_test(raster_point_line_test SOURCES point_line_test.cpp LIBS tessera_engine_internal)
+tessera_test(raster_setup_batch_test SOURCES setup_batch_test.cpp LIBS tessera_engine_internal)

@@ -33,12 +33,15 @@ struct RenderOptions {
     // Precompute outcodes and window positions per vertex (window_vertices.h),
     // as the Device does; false: setup computes them per triangle.
     bool window_vertices = true;
+    // Classify triangles in SIMD batches (triangle_batch.h); false: every
+    // triangle takes setup_primitive. o.level is also setup's level.
+    bool triangle_batches = true;
     detail::ClearState clear{true, {0, 0, 0, 0}, 1.0f};
 };
 
 inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const RenderOptions& o = {}) {
     detail::FrameBins bins;
-    bins.begin_frame(detail::TargetInfo{fb.width(), fb.height(), o.tile_size});
+    bins.begin_frame(detail::TargetInfo{fb.width(), fb.height(), o.tile_size, o.level, o.triangle_batches});
     FrameStats stats;
     std::vector<detail::ShadedVertices> views;
     views.reserve(draws.size());

@@ -1,5 +1,6 @@
 #include "binner/frame_bins_impl.h"
 
+#include "setup/triangle_batch.h"
 #include "setup/primitive_setup.h"
 #include "setup/raster_limits.h"
 #include "setup/triangle_setup.h"
@@ -41,6 +42,14 @@ void bin_record(const FrameBins::Impl& im, const TriangleRecord& r, std::uint32_
     }
 }
 
+// Appends a one-block record and its entry (one 8x8 block, so one tile:
+// blocks never straddle tiles).
+void push_block(const FrameBins::Impl& im, BinChunk& ch, const BlockRecord& b) {
+    const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));
+    ch.unsorted.push_back((std::uint64_t(tile) << 32) | (kBlockRecordIndex | static_cast<std::uint32_t>(ch.blocks.size())));
+    ch.blocks.push_back(b);
+}
+
 // Stable counting sort of the chunk's entries by tile (O(entries + tiles);
 // std::sort's O(E log E) comparisons were a tenth of the bunny's frame).
 void group_by_tile(BinChunk& ch, std::size_t tiles) {
@@ -64,6 +73,8 @@ FrameBins::~FrameBins() = default;
 void FrameBins::begin_frame(const TargetInfo& target) {
     Impl& im = *impl_;
     im.target = target;
+    im.classify = classify_triangles_for(target.setup_level == SimdLevel::Auto ? detect_simd_level()
+                                                                                : target.setup_level);
     im.tile_shift = std::countr_zero(static_cast<unsigned>(target.tile_size));
     im.tiles_x = (target.width + target.tile_size - 1) >> im.tile_shift;
     im.tiles_y = (target.height + target.tile_size - 1) >> im.tile_shift;
@@ -86,6 +97,67 @@ std::size_t FrameBins::add_chunks(std::size_t n) {
     return first;
 }
 
+namespace {
+
+// Appends the records of primitive t of a draw (setup_primitive), with room
+// for a whole fan set up in place (no copy of the records).
+void setup_one_primitive(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx, std::size_t t,
+                         std::size_t nv, FrameStats& stats) {
+    if (ch.records.size() < ch.record_count + kMaxTrianglesPerPrimitive)
+        ch.records.resize(std::max(ch.records.size() * 2, ch.record_count + kMaxTrianglesPerPrimitive));
+    if (ch.varying_planes.size() < ch.records.size() * nv) ch.varying_planes.resize(ch.records.size() * nv);
+    TriangleRecord* out = ch.records.data() + ch.record_count;
+    AttributePlane* out_varyings = nv ? ch.varying_planes.data() + ch.record_count * nv : nullptr;
+    const int n = setup_primitive(ctx, t, out, stats, out_varyings);
+    int kept = 0;  // pieces that stay TriangleRecords, moved down over the block ones
+    for (int i = 0; i < n; ++i) {
+        // Draws with varyings keep TriangleRecords (their side array is
+        // indexed like the records), so no piece moves.
+        if (nv == 0 && (out[i].flags & kTriangleBlockMask)) {
+            push_block(im, ch, make_block_record(out[i]));
+            continue;
+        }
+        if (kept != i) out[kept] = out[i];
+        bin_record(im, out[kept], static_cast<std::uint32_t>(ch.record_count + std::size_t(kept)), ch.unsorted);
+        ++kept;
+    }
+    ch.record_count += std::size_t(kept);
+}
+
+// Triangles [t, t + count) of a draw without varyings, classified in SIMD
+// lanes first (triangle_batch.h): the same records, counts and order as
+// setup_one_primitive for each.
+void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
+                          const TriangleBatchParams& params, std::size_t t, int count, TriangleBatch& batch,
+                          FrameStats& stats) {
+    const PrimitiveStream& prims = ctx.draw->primitives;
+    for (int i = 0; i < count; ++i) {
+        const std::array<std::uint32_t, 3> idx = triangle_vertices(prims, t + std::size_t(i));
+        for (int k = 0; k < 3; ++k) batch.v[k][i] = static_cast<std::int32_t>(idx[k]);
+    }
+    im.classify(params, count, batch);
+    for (int i = 0; i < count; ++i) {
+        switch (batch.kind[i]) {
+            case kTriangleCulled: ++stats.triangles_culled; break;
+            case kTriangleNoPixels: ++stats.triangles_drawn; break;
+            case kTriangleSmall: {
+                ++stats.triangles_drawn;
+                const std::uint64_t coverage = (std::uint64_t(std::uint32_t(batch.mask_hi[i])) << 32) |
+                                               std::uint32_t(batch.mask_lo[i]);
+                const std::array<std::uint32_t, 3> idx = {std::uint32_t(batch.v[0][i]), std::uint32_t(batch.v[1][i]),
+                                                          std::uint32_t(batch.v[2][i])};
+                BlockRecord blocks[4];
+                const int n = setup_small_triangle(ctx, idx, batch.area2[i], coverage, batch.x0[i], batch.y0[i], blocks);
+                for (int k = 0; k < n; ++k) push_block(im, ch, blocks[k]);
+                break;
+            }
+            default: setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats); break;
+        }
+    }
+}
+
+}  // namespace
+
 void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const ShadedVertices& verts,
                             std::size_t tri_begin, std::size_t tri_end, FrameStats& stats) {
     Impl& im = *impl_;
@@ -97,32 +169,27 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
     const std::size_t nv = std::size_t(verts.varyings.count);
-    for (std::size_t t = tri_begin; t < tri_end; ++t) {
-        // Set up in place (no copy of the records): room for a whole fan.
-        if (ch.records.size() < ch.record_count + kMaxTrianglesPerPrimitive)
-            ch.records.resize(std::max(ch.records.size() * 2, ch.record_count + kMaxTrianglesPerPrimitive));
-        if (ch.varying_planes.size() < ch.records.size() * nv) ch.varying_planes.resize(ch.records.size() * nv);
-        TriangleRecord* out = ch.records.data() + ch.record_count;
-        AttributePlane* out_varyings = nv ? ch.varying_planes.data() + ch.record_count * nv : nullptr;
-        const int n = setup_primitive(ctx, t, out, stats, out_varyings);
-        int kept = 0;  // pieces that stay TriangleRecords, moved down over the block ones
-        for (int i = 0; i < n; ++i) {
-            // Draws with varyings keep TriangleRecords (their side array is
-            // indexed like the records), so no piece moves.
-            if (nv == 0 && (out[i].flags & kTriangleBlockMask)) {
-                // One 8x8 block, so one tile (blocks never straddle tiles).
-                const BlockRecord b = make_block_record(out[i]);
-                const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));
-                ch.unsorted.push_back((std::uint64_t(tile) << 32) |
-                                      (kBlockRecordIndex | static_cast<std::uint32_t>(ch.blocks.size())));
-                ch.blocks.push_back(b);
-                continue;
-            }
-            if (kept != i) out[kept] = out[i];
-            bin_record(im, out[kept], static_cast<std::uint32_t>(ch.record_count + std::size_t(kept)), ch.unsorted);
-            ++kept;
+    // Batches need the per-vertex outcodes and window positions, and
+    // BlockRecords (no varyings).
+    if (im.target.triangle_batches && nv == 0 && verts.outcode && is_triangle_primitive(draw.primitives.primitive)) {
+        TriangleBatchParams params;
+        params.outcode = verts.outcode;
+        params.window_x = verts.window_x;
+        params.window_y = verts.window_y;
+        params.x0 = ctx.viewport.x0;
+        params.y0 = ctx.viewport.y0;
+        params.x1 = ctx.viewport.x1;
+        params.y1 = ctx.viewport.y1;
+        params.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
+        params.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
+        params.clockwise_front = draw.front_face == FrontFace::CW;
+        TriangleBatch batch;
+        for (std::size_t t = tri_begin; t < tri_end; t += kTriangleBatch) {
+            const int count = int(std::min<std::size_t>(kTriangleBatch, tri_end - t));
+            setup_triangle_batch(im, ch, ctx, params, t, count, batch, stats);
         }
-        ch.record_count += std::size_t(kept);
+    } else {
+        for (std::size_t t = tri_begin; t < tri_end; ++t) setup_one_primitive(im, ch, ctx, t, nv, stats);
     }
     group_by_tile(ch, std::size_t(im.tiles_x) * std::size_t(im.tiles_y));
 }

@@ -51,6 +51,12 @@ namespace tessera::detail {
 struct TargetInfo {
     int width = 0, height = 0;  // viewport = whole framebuffer
     int tile_size = 64;         // power of two, 16..256
+    // The lanes of setup's triangle classification (triangle_batch.h); Auto:
+    // the CPU's best.
+    SimdLevel setup_level = SimdLevel::Auto;
+    // false: every triangle takes the per-triangle path (setup_primitive).
+    // Both give the same chunks; tests compare them.
+    bool triangle_batches = true;
 };
 
 class FrameBins {

@@ -163,7 +163,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     for (StatsSlot& s : stats_slots_) s.stats = FrameStats{};
     FrameWork fw;
     fw.target = &target;
-    fw.target_info = TargetInfo{target.width(), target.height(), tile_size_};
+    fw.target_info = TargetInfo{target.width(), target.height(), tile_size_, level_};
     fw.kernels = knobs_.precise_reference ? vertex_kernels_reference() : vertex_kernels_for(level_);
     fw.window_vertices = window_vertices_for(level_);
 

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <utility>
 
 namespace tessera::detail {
 
@@ -50,19 +52,35 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
 
 namespace {
 
-// A triangle with no real clip plane crossed, from the vertices' precomputed
-// window positions (window_vertices.h): the same records, counts and order
-// of decisions as the clip path of setup_primitive gives with n = 3.
-int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, TriangleRecord* out,
-                    FrameStats& stats, AttributePlane* out_varyings) {
-    const DrawSetup& draw = *ctx.draw;
+// The window vertices and colors of a triangle with no real clip plane
+// crossed, from the vertices' precomputed window positions
+// (window_vertices.h). Flat shading takes the provoking (last) vertex:
+// only rgba[2] is filled then.
+void gather_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, bool front,
+                      WindowVertex tri[3], float rgba[3][4]) {
     const ShadedVertices& sv = *ctx.verts;
-    WindowVertex tri[3];
     for (int i = 0; i < 3; ++i) {
         const std::size_t k = idx[i];
         // Affine interpolation weighs every vertex 1 (as on the clip path below).
         tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], ctx.affine ? 1.0f : sv.clip[3][k]};
     }
+    float* const* side = ctx.two_sided && !front ? sv.back : sv.front;
+    if (ctx.smooth) {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 4; ++j) rgba[i][j] = side[j][idx[i]];
+    } else {
+        for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
+    }
+}
+
+// A triangle with no real clip plane crossed: the same records, counts and
+// order of decisions as the clip path of setup_primitive gives with n = 3.
+int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, TriangleRecord* out,
+                    FrameStats& stats, AttributePlane* out_varyings) {
+    const DrawSetup& draw = *ctx.draw;
+    const ShadedVertices& sv = *ctx.verts;
+    WindowVertex tri[3];
+    for (int i = 0; i < 3; ++i) tri[i] = WindowVertex{sv.window_x[idx[i]], sv.window_y[idx[i]], 0.0f, 0.0f};
     const std::int64_t area2 = signed_area2(tri[0], tri[1], tri[2]);
     const bool front = (area2 > 0) != (draw.front_face == FrontFace::CW);
     if (area2 == 0 || culled(draw, front)) {  // zero area: no pixels (pipeline.md 4)
@@ -70,16 +88,9 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
         return 0;
     }
     ++stats.triangles_drawn;
-    float* const* side = ctx.two_sided && !front ? sv.back : sv.front;
-    // Flat shading takes the provoking (last) vertex.
     float rgba[3][4];
+    gather_unclipped(ctx, idx, front, tri, rgba);
     const float* colors[3] = {rgba[0], rgba[1], rgba[2]};
-    if (ctx.smooth) {
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 4; ++j) rgba[i][j] = side[j][idx[i]];
-    } else {
-        for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
-    }
     const int nv = ctx.clip_space.varyings;
     float vary[3][kMaxVaryings];
     const float* varyings[3] = {vary[0], vary[1], vary[2]};
@@ -92,6 +103,38 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
 }
 
 }  // namespace
+
+int setup_small_triangle(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, std::int32_t area2,
+                         std::uint64_t coverage, int x0, int y0, BlockRecord out[4]) {
+    const bool front = (area2 > 0) != (ctx.draw->front_face == FrontFace::CW);
+    WindowVertex tri[3];
+    float rgba[3][4];
+    gather_unclipped(ctx, idx, front, tri, rgba);
+    const float* colors[3] = {rgba[0], rgba[1], rgba[2]};
+    if (area2 < 0) {  // counterclockwise, as setup_triangle makes it
+        std::swap(tri[1], tri[2]);
+        std::swap(colors[1], colors[2]);
+    }
+    TriangleRecord t;
+    set_triangle_planes(tri, std::abs(std::int64_t(area2)), colors, rgba[2], ctx.smooth, t);
+
+    // The box's 8x8 window at (x0, y0) over the up to 2 x 2 aligned blocks
+    // it overlaps: columns c < 8 - sx stay in the left blocks (shifted right
+    // by sx within each row), the others go to the right ones; rows split
+    // likewise at 8 - sy.
+    const int sx = x0 & int(kBlockSize - 1), sy = y0 & int(kBlockSize - 1);
+    const int bx = x0 - sx, by = y0 - sy;
+    const std::uint64_t left_columns = 0x0101010101010101ull * ((1u << (8 - sx)) - 1);
+    const std::uint64_t halves[2] = {(coverage & left_columns) << sx, (coverage & ~left_columns) >> (8 - sx)};
+    int n = 0;
+    for (int h = 0; h < 2; ++h) {
+        const std::uint64_t top = halves[h] << (8 * sy);
+        const std::uint64_t bottom = sy ? halves[h] >> (8 * (8 - sy)) : 0;
+        if (top) out[n++] = make_block_record(t, bx + 8 * h, by, top);
+        if (bottom) out[n++] = make_block_record(t, bx + 8 * h, by + 8, bottom);
+    }
+    return n;
+}
 
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings) {

@@ -145,6 +145,13 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
         out.flags |= kTriangleBlockMask;
     }
 
+    set_triangle_planes(v, area2, colors, flat_color, smooth, out, varyings, varying_count, varying_out);
+    return true;
+}
+
+void set_triangle_planes(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
+                         const float* flat_color, bool smooth, TriangleRecord& out, const float* const varyings[3],
+                         int varying_count, AttributePlane* varying_out) {
     double px[3], py[3];
     for (int i = 0; i < 3; ++i) {
         px[i] = double(v[i].x) / kSubpixelOne;
@@ -160,7 +167,7 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
     if (!smooth && varying_count == 0) {
         out.q = constant_plane(1.0f);
         for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
-        return true;
+        return;
     }
     // Perspective-correct colors and varyings: interpolate a/w and 1/w
     // linearly in window space. Both are scaled by w_min so they stay near 1
@@ -175,19 +182,21 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
     }
     if (!smooth) {
         for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
-        return true;
+        return;
     }
     for (int k = 0; k < 4; ++k) {
         const double cq[3] = {colors[0][k] * q[0], colors[1][k] * q[1], colors[2][k] * q[2]};
         out.color[k] = make_plane(px, py, cq, inv_area2);
     }
-    return true;
 }
 
 BlockRecord make_block_record(const TriangleRecord& t) {
+    return make_block_record(t, t.x0 & ~int(kBlockSize - 1), t.y0 & ~int(kBlockSize - 1), t.block_mask);
+}
+
+BlockRecord make_block_record(const TriangleRecord& t, int bx, int by, std::uint64_t mask) {
     BlockRecord r;
-    const int bx = t.x0 & ~int(kBlockSize - 1), by = t.y0 & ~int(kBlockSize - 1);
-    r.mask = t.block_mask;
+    r.mask = mask;
     r.bx = static_cast<std::int16_t>(bx);
     r.by = static_cast<std::int16_t>(by);
     r.reserved = 0;

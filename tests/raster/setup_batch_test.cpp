@@ -1,0 +1,196 @@
+// Batched triangle setup (setup/triangle_batch.h) against the per-triangle
+// path (setup_primitive): the same pixels and the same counts for every kind
+// of triangle a batch mixes (small ones of every size and position, ones
+// the lanes must hand over, culled, empty, non-finite), at every SIMD level
+// and under every state that changes setup's decisions.
+#include "raster_harness.h"
+
+#include "binner/frame_bins_impl.h"
+#include "setup/primitive_setup.h"
+#include "setup/triangle_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace tessera {
+namespace {
+
+constexpr int kW = 203, kH = 117;  // odd sizes: no accidental alignment with blocks or tiles
+
+struct Case {
+    CullFace cull = CullFace::None;
+    FrontFace front = FrontFace::CCW;
+    ShadeModel shade = ShadeModel::Smooth;
+    bool two_sided = false;
+    Primitive primitive = Primitive::Triangles;
+    bool indexed = true;
+    int subpixel_bits = 8;
+    bool affine = false;
+    bool scissor = false;
+    CompareFunc depth = CompareFunc::Less;
+};
+
+// Triangles of a dense mesh and everything that may sit beside them in one
+// batch: sub-pixel to 12-pixel triangles anywhere on and around the screen
+// (empty, one block, straddling 2 or 4 blocks, bigger than 8 x 8), slivers,
+// long triangles whose clipped box is small (extents on both sides of the
+// int32 bound), and vertices behind the eye, beyond the guard band or not
+// finite.
+struct Mesh {
+    test::VertexSoup soup;
+    std::vector<std::uint32_t> indices;
+};
+
+Mesh make_mesh(std::uint32_t seed, bool two_sided) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    Mesh m;
+    m.soup.two_sided = two_sided;
+    const auto color = [&] { return glm::vec4(u(rng), u(rng), u(rng), 0.5f + 0.5f * u(rng)); };
+    const auto add = [&](float x, float y, float z, float w) {
+        const glm::vec4 c = color();
+        const std::uint32_t i = m.soup.add_window(x, y, z, w, kW, kH, c);
+        m.soup.a[8 + 0][i] = 1.0f - c.r;  // back colors differ from the front ones
+        return i;
+    };
+    for (int t = 0; t < 4000; ++t) {
+        const int kind = int(rng() % 16);
+        const float cx = -8.0f + (kW + 16.0f) * u(rng), cy = -8.0f + (kH + 16.0f) * u(rng);
+        float size = kind < 10 ? 0.3f + 5.0f * u(rng) : kind < 13 ? 12.0f * u(rng) : 0.0f;
+        if (kind == 13) size = 40.0f + 50.0f * u(rng);  // about the 64-pixel extent bound, over a corner
+        for (int i = 0; i < 3; ++i) {
+            const float w = 0.5f + 2.0f * u(rng);
+            if (kind == 14 && i == 2) {  // one vertex needs clipping or is dropped
+                const float bad[] = {std::numeric_limits<float>::quiet_NaN(), -1.0f, 1e-31f, 1e9f};
+                const float b = bad[rng() % 4];
+                m.indices.push_back(m.soup.add({b * w, 0.5f * w, 0.0f, b > 1e8f ? w : b}, color()));
+                continue;
+            }
+            const float x = kind == 13 ? (i == 0 ? 2.0f : -size) : cx + size * (u(rng) - 0.5f);
+            const float y = kind == 13 ? (i == 1 ? 2.0f : -size * u(rng)) : cy + size * (u(rng) - 0.5f);
+            if (kind == 15 && i == 2) {  // a sliver: the third vertex on the line of the first two
+                const std::uint32_t a = m.indices[m.indices.size() - 2], b = m.indices.back();
+                const float mx = 0.5f * (m.soup.a[0][a] / m.soup.a[3][a] + m.soup.a[0][b] / m.soup.a[3][b]);
+                const float my = 0.5f * (m.soup.a[1][a] / m.soup.a[3][a] + m.soup.a[1][b] / m.soup.a[3][b]);
+                m.indices.push_back(m.soup.add({mx * w, my * w, 0.1f * w, w}, color()));
+                continue;
+            }
+            m.indices.push_back(add(x, y, u(rng), w));
+        }
+    }
+    return m;
+}
+
+FrameStats render(Mesh& m, const Case& c, SimdLevel level, bool batches, std::size_t chunk, Framebuffer& fb) {
+    test::TestDraw d;
+    d.verts = &m.soup;
+    if (c.indexed) d.indices = m.indices;
+    d.setup.primitives.primitive = c.primitive;
+    d.setup.cull_face = c.cull;
+    d.setup.front_face = c.front;
+    d.setup.shade_model = c.shade;
+    d.setup.subpixel_bits = c.subpixel_bits;
+    d.setup.affine = c.affine;
+    d.setup.depth_func = c.depth;
+    if (c.scissor) d.setup.scissor = Scissor{true, 13, 9, 150, 61};
+    d.setup.blend = BlendMode::Alpha;  // overlaps show in the colors, in submission order
+    std::vector<test::TestDraw> draws{d};
+    test::RenderOptions o;
+    o.level = level;
+    o.triangle_batches = batches;
+    o.chunk_triangles = chunk;
+    o.tile_size = 32;
+    return test::render(fb, draws, o);
+}
+
+TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
+    const Case cases[] = {
+        {},
+        {.cull = CullFace::Back},
+        {.cull = CullFace::Front, .front = FrontFace::CW, .shade = ShadeModel::Flat},
+        {.cull = CullFace::FrontAndBack},
+        {.two_sided = true},
+        {.front = FrontFace::CW, .two_sided = true, .indexed = false},
+        {.shade = ShadeModel::Flat, .primitive = Primitive::TriangleStrip},
+        {.primitive = Primitive::TriangleFan, .indexed = false},
+        {.subpixel_bits = 4},
+        {.affine = true},
+        {.scissor = true},
+        {.depth = CompareFunc::Always},
+    };
+    std::uint32_t seed = 3;
+    for (const Case& c : cases) {
+        Mesh mesh = make_mesh(seed++, c.two_sided);
+        Framebuffer expected(kW, kH);
+        const FrameStats want = render(mesh, c, SimdLevel::Scalar, false, 700, expected);
+        // The mix has every kind of triangle.
+        if (c.cull != CullFace::FrontAndBack) {
+            EXPECT_GT(want.triangles_drawn, 1000u);
+            EXPECT_GT(want.pixels_shaded, 1000u);
+        }
+        if (c.cull != CullFace::None) {
+            EXPECT_GT(want.triangles_culled, 500u);
+        }
+        EXPECT_GT(want.triangles_dropped, 0u);
+        EXPECT_GT(want.triangles_clipped, want.triangles_rejected);
+        for (SimdLevel level : test::supported_levels())
+            for (std::size_t chunk : {std::size_t(5), std::size_t(700)}) {  // tails and whole batches
+                SCOPED_TRACE("case " + std::to_string(seed) + " level " + std::to_string(int(level)) + " chunk " +
+                             std::to_string(chunk));
+                Framebuffer got(kW, kH);
+                const FrameStats s = render(mesh, c, level, true, chunk, got);
+                EXPECT_EQ(s.triangles_culled, want.triangles_culled);
+                EXPECT_EQ(s.triangles_drawn, want.triangles_drawn);
+                EXPECT_EQ(s.triangles_dropped, want.triangles_dropped);
+                EXPECT_EQ(s.triangles_clipped, want.triangles_clipped);
+                EXPECT_EQ(s.triangles_rejected, want.triangles_rejected);
+                EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
+                EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
+                if (::testing::Test::HasFailure()) return;
+            }
+    }
+}
+
+// The batches really take the triangles: a dense mesh's small triangles
+// become BlockRecords (also those straddling blocks, which the per-triangle
+// path keeps as TriangleRecords), and only the others are set up one by one.
+TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
+    Mesh mesh = make_mesh(11, false);
+    detail::DrawSetup draw;
+    draw.primitives.primitive = Primitive::Triangles;
+    draw.primitives.indices = mesh.indices.data();
+    draw.primitives.element_count = mesh.indices.size();
+    detail::ShadedVertices v = mesh.soup.view();
+    const std::size_t n = detail::padded_vertex_count(v.count);
+    std::vector<std::uint32_t> code(n);
+    std::vector<std::int32_t> wx(n), wy(n);
+    std::vector<float> wz(n);
+    v.outcode = code.data();
+    v.window_x = wx.data();
+    v.window_y = wy.data();
+    v.window_z = wz.data();
+    detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
+    std::size_t blocks[2], records[2];
+    for (int batched = 0; batched < 2; ++batched) {
+        detail::FrameBins bins;
+        bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched == 1});
+        const std::size_t first = bins.add_chunks(1);
+        FrameStats stats;
+        bins.setup_chunk(first, draw, v, 0, mesh.indices.size() / 3, stats);
+        const detail::BinChunk& ch = *bins.impl().chunk_pool[first];
+        blocks[batched] = ch.blocks.size();
+        records[batched] = ch.record_count;
+    }
+    EXPECT_GT(blocks[0], 500u);
+    EXPECT_GT(records[0], 200u);
+    EXPECT_GT(blocks[1], blocks[0] + 300);  // the straddling ones, in 2 or 4 pieces
+    EXPECT_LT(records[1], records[0] / 2);  // bigger boxes and handed-over triangles
+    EXPECT_GT(records[1], 100u);
+}
+
+}  // namespace
+}  // namespace tessera
