@@ -151,19 +151,10 @@ TEST(LlvmpipeFacts, ColorMaterialTakesTheUnclampedColor) {
     // applied to the lit result). pipeline.md only says colors are clamped
     // before interpolation; tessera agrees with Mesa here, and the scene
     // lit_color_material_vertex_colors uses a color of (1.4, 0.5, -0.2).
-    scene::Scene s = pixel_scene(8, 8);
-    s.light_model.ambient = {0, 0, 0, 1};
     Light l;
     l.diffuse = {0.3f, 0.3f, 0.3f, 1};
-    s.world_lights.push_back(l);
-    std::vector<glm::vec4> pos, col;
-    add_rect(pos, col, 0, 0, 8, 8, {2, 2, 2, 1});
-    scene::Object o = unlit_triangles(s, pos, col);
-    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
-    o.state.lighting = true;
-    o.state.color_material = true;
-    o.state.light_count = 1;
-    s.objects.push_back(o);
+    scene::Scene s = lit_window_scene(8, 8, l, glm::vec4(2, 2, 2, 1));
+    s.objects[0].state.color_material = true;
     const int got = pixel_at(render_with_osmesa(s), 8, 8, 4, 4).r;
     std::printf("color material: color 2 x diffuse light 0.3 -> %d (unclamped 153, clamped 76)\n", got);
     EXPECT_EQ(got, 153);

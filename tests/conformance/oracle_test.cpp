@@ -73,19 +73,9 @@ TEST(OsmesaOracle, StateReachesGl) {
 TEST(OsmesaOracle, DiffuseLightingHasKnownColor) {
     // A +z grid lit head-on by a white directional light, no ambient:
     // color = material diffuse exactly.
-    scene::Scene s = pixel_scene(8, 8);
-    s.light_model.ambient = {0, 0, 0, 1};
-    s.world_lights.push_back(Light{});  // (0,0,1,0), diffuse and specular white
-    std::vector<glm::vec4> pos, col;
-    add_rect(pos, col, 0, 0, 8, 8, {1, 1, 1, 1});
-    scene::Object o = unlit_triangles(s, pos, {});
-    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
-    o.state.lighting = true;
-    o.state.light_count = 1;
-    o.state.light_model = s.light_model;
-    o.state.front_material.ambient = {0, 0, 0, 1};
-    o.state.front_material.diffuse = {0.6f, 0.2f, 1.0f, 1.0f};
-    s.objects.push_back(o);
+    scene::Scene s = lit_window_scene(8, 8, Light{});  // (0,0,1,0), diffuse and specular white
+    s.objects[0].state.front_material.ambient = {0, 0, 0, 1};
+    s.objects[0].state.front_material.diffuse = {0.6f, 0.2f, 1.0f, 1.0f};
     const std::vector<std::uint8_t> img = render_with_osmesa(s);
     EXPECT_EQ(pixel_at(img, 8, 8, 4, 4), glm::ivec4(153, 51, 255, 255));
 }
@@ -96,18 +86,9 @@ TEST(OsmesaOracle, LightsHomogeneousPositionsAtPOverW) {
     // lit objects' positions by w itself, so a quad given with w = 2 must
     // look exactly like the same quad with w = 1 under a point light, and a
     // smooth one (which it cannot replay) must be refused.
-    scene::Scene s = pixel_scene(8, 8);
-    s.light_model.ambient = {0, 0, 0, 1};
     Light point;
     point.position = {2, 3, 5, 1};
-    s.world_lights.push_back(point);
-    std::vector<glm::vec4> pos, col;
-    add_rect(pos, col, 0, 0, 8, 8, {1, 1, 1, 1});
-    scene::Object o = unlit_triangles(s, pos, {});
-    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
-    o.state.lighting = true;
-    o.state.light_count = 1;
-    s.objects.push_back(o);
+    scene::Scene s = lit_window_scene(8, 8, point);
     const glm::ivec4 w1 = pixel_at(render_with_osmesa(s), 8, 8, 4, 4);
     for (auto& p : s.objects[0].mesh.positions) p *= 2.0f;
     const glm::ivec4 w2 = pixel_at(render_with_osmesa(s), 8, 8, 4, 4);

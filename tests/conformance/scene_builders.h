@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace tessera::conformance {
@@ -54,6 +55,26 @@ inline void add_rect(std::vector<glm::vec4>& pos, std::vector<glm::vec4>& col, f
         pos.push_back(v);
         col.push_back(color);
     }
+}
+
+// A pixel_scene lit by `light` alone (no ambient) with one lit, flat-shaded
+// object covering the window, its normals facing the viewer (+z): without
+// vertex colors, or all `color` (for color_material). The tests set the
+// object's material and the rest of its state.
+inline scene::Scene lit_window_scene(int width, int height, const Light& light,
+                                     std::optional<glm::vec4> color = std::nullopt) {
+    scene::Scene s = pixel_scene(width, height);
+    s.light_model.ambient = {0, 0, 0, 1};
+    s.world_lights.push_back(light);
+    std::vector<glm::vec4> pos, col;
+    add_rect(pos, col, 0, 0, float(width), float(height), color.value_or(glm::vec4(1)));
+    scene::Object o = unlit_triangles(s, pos, color ? col : std::vector<glm::vec4>{});
+    o.mesh.normals.assign(pos.size(), glm::vec3(0, 0, 1));
+    o.state.lighting = true;
+    o.state.light_count = 1;
+    o.state.light_model = s.light_model;
+    s.objects.push_back(o);
+    return s;
 }
 
 // RGBA of pixel (x, y) of a top-row-first image, y counted from the BOTTOM
