@@ -17,8 +17,7 @@ struct Result {
 };
 
 Result draw(VertexSoup& soup, detail::DrawSetup setup = {}, Framebuffer* out = nullptr) {
-    std::vector<TestDraw> d(1);
-    d[0].verts = &soup;
+    std::vector<TestDraw> d = single_draw(soup);
     d[0].setup = setup;
     Framebuffer fb(kS, kS);
     Result r;

@@ -58,8 +58,7 @@ Tri random_triangle(std::mt19937& rng, int kind) {
 std::uint64_t expect_coverage(const Tri& t, int tile, SimdLevel level, int* mismatches) {
     VertexSoup soup;
     for (const glm::vec4& v : t.v) soup.add(v, {1, 0, 0, 1});
-    std::vector<TestDraw> draws(1);
-    draws[0].verts = &soup;
+    std::vector<TestDraw> draws = single_draw(soup);
     draws[0].setup.depth_test = false;
     draws[0].setup.shade_model = ShadeModel::Flat;
     Framebuffer fb(kW, kH);
@@ -105,8 +104,7 @@ TEST(Coverage, BothWindingsCoverTheSamePixels) {
         for (int pass = 0; pass < 2; ++pass) {
             VertexSoup soup;
             for (const glm::vec4& v : t.v) soup.add(v, {0, 1, 0, 1});
-            std::vector<TestDraw> draws(1);
-            draws[0].verts = &soup;
+            std::vector<TestDraw> draws = single_draw(soup);
             draws[0].setup.depth_test = false;
             render(pass ? fb2 : fa, draws);
             std::swap(t.v[1], t.v[2]);
@@ -125,8 +123,7 @@ TEST(Coverage, ZeroAreaAndSubpixelSliversDrawNothing) {
     soup.add_window(1.5f, 30.5f, 0.5f, 1, kW, kH, {1, 1, 1, 1});
     soup.add_window(50.5f, 30.5f, 0.5f, 1, kW, kH, {1, 1, 1, 1});
     soup.add_window(25.5f, 30.501f, 0.5f, 1, kW, kH, {1, 1, 1, 1});
-    std::vector<TestDraw> draws(1);
-    draws[0].verts = &soup;
+    std::vector<TestDraw> draws = single_draw(soup);
     Framebuffer fb(kW, kH);
     const FrameStats s = render(fb, draws);
     EXPECT_EQ(s.pixels_shaded, 0u);

@@ -46,8 +46,7 @@ void render_part(const DyadicScene& s, int whole, int part, int ox, int oy, Fram
         const float sx = scale - 1 - 2.0f * float(ox) / float(part), sy = scale - 1 - 2.0f * float(oy) / float(part);
         soup.add({scale * x + sx * v.w, scale * y + sy * v.w, (2 * v.zw - 1) * v.w, v.w}, v.color);
     }
-    std::vector<TestDraw> draws(1);
-    draws[0].verts = &soup;
+    std::vector<TestDraw> draws = single_draw(soup);
     draws[0].setup.blend = blend;
     draws[0].setup.depth_func = CompareFunc::LEqual;
     RenderOptions o;
@@ -127,8 +126,7 @@ TEST(GuardBand, BeyondTheGuardBandIsClippedAndStillDrawn) {
     soup.add({-2e7f, -0.5f, 0, 1}, {1, 1, 1, 1});
     soup.add({0.9f, -0.9f, 0, 1}, {1, 1, 1, 1});
     soup.add({0.9f, 0.9f, 0, 1}, {1, 1, 1, 1});
-    std::vector<TestDraw> d(1);
-    d[0].verts = &soup;
+    std::vector<TestDraw> d = single_draw(soup);
     Framebuffer fb(kSize, kSize);
     const FrameStats st = render(fb, d);
     EXPECT_EQ(st.triangles_clipped, 1u);

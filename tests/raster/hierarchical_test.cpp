@@ -137,8 +137,7 @@ TEST(Hierarchical, BigTrianglesCoverExactly) {
         for (glm::vec4& p : v) p = {(u(rng) * 3 - 1.5f), (u(rng) * 3 - 1.5f), 0, 1};
         VertexSoup s;
         for (const glm::vec4& p : v) s.add(p, {1, 1, 1, 1});
-        std::vector<TestDraw> d(1);
-        d[0].verts = &s;
+        std::vector<TestDraw> d = single_draw(s);
         const Snapped a = snap_window(v[0], kW, kH), b = snap_window(v[1], kW, kH), c = snap_window(v[2], kW, kH);
         for (int tile : {16, 128}) {
             Framebuffer fb(kW, kH);

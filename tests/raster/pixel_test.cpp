@@ -81,8 +81,7 @@ TEST(Pixel, BlendModes) {
         for (BlendMode mode : {BlendMode::None, BlendMode::Alpha, BlendMode::Add}) {
             VertexSoup s;
             quad(s, 0.5f, src);
-            std::vector<TestDraw> d(1);
-            d[0].verts = &s;
+            std::vector<TestDraw> d = single_draw(s);
             d[0].setup.blend = mode;
             d[0].setup.shade_model = ShadeModel::Flat;
             Framebuffer fb(kS, kS);
@@ -106,8 +105,7 @@ TEST(Pixel, BlendModes) {
     EXPECT_EQ(unorm8(0.3f), 76);  // pipeline.md 6's example, through the engine below
     VertexSoup s;
     quad(s, 0.5f, {0.3f, 0.3f, 0.3f, 1});
-    std::vector<TestDraw> d(1);
-    d[0].verts = &s;
+    std::vector<TestDraw> d = single_draw(s);
     Framebuffer fb(kS, kS);
     render(fb, d);
     EXPECT_EQ(pixel(fb, 0, 0).r, 76);
@@ -123,8 +121,7 @@ TEST(Pixel, AlphaBlendIsLlvmpipesEightBitFormula) {
                     const int dst[4] = {d8, 255 - d8, d8 / 3, 255 - d8 / 2};
                     VertexSoup s;
                     quad(s, 0.5f, {src[0] / 255.0f, src[1] / 255.0f, src[2] / 255.0f, src[3] / 255.0f});
-                    std::vector<TestDraw> d(1);
-                    d[0].verts = &s;
+                    std::vector<TestDraw> d = single_draw(s);
                     d[0].setup.blend = BlendMode::Alpha;
                     d[0].setup.shade_model = ShadeModel::Flat;
                     Framebuffer fb(9, 3);  // a partial 8-pixel group at the right edge too
@@ -151,10 +148,8 @@ TEST(Pixel, FlatShadingUsesTheProvokingVertex) {
         s.add({1, -1, 0, 1}, {0, 1, 0, 1});
         s.add({-1, 1, 0, 1}, {0, 0, 1, 1});
         s.add({1, 1, 0, 1}, {1, 1, 0, 1});
-        std::vector<TestDraw> d(1);
-        d[0].verts = &s;
+        std::vector<TestDraw> d = single_draw(s, prim);
         d[0].setup.shade_model = ShadeModel::Flat;
-        d[0].setup.primitives.primitive = prim;
         Framebuffer fb(kS, kS);
         render(fb, d);
         EXPECT_EQ(pixel(fb, 2, 2), (Rgba{0, 0, 255, 255}));
@@ -167,8 +162,7 @@ TEST(Pixel, FlatShadingUsesTheProvokingVertex) {
     c.add({-1, -1, 0, 1}, {1, 0, 0, 1});
     c.add({1, -1, 0, 1}, {0, 1, 0, 1});
     c.add({0, 1, -3, 1}, {0, 0, 1, 1});  // beyond the near plane: cut away
-    std::vector<TestDraw> d(1);
-    d[0].verts = &c;
+    std::vector<TestDraw> d = single_draw(c);
     d[0].setup.shade_model = ShadeModel::Flat;
     Framebuffer fb(kS, kS);
     const FrameStats st = render(fb, d);
@@ -184,8 +178,7 @@ TEST(Pixel, SmoothColorsArePerspectiveCorrect) {
         const glm::vec4 k0{0, 0, 0, 1}, k1{1, 0, 0, 1};
         s.add({-1, -1, 0, 1}, k0), s.add({4, -4, 0, 4}, k1), s.add({4, 4, 0, 4}, k1);
         s.add({-1, -1, 0, 1}, k0), s.add({4, 4, 0, 4}, k1), s.add({-1, 1, 0, 1}, k0);
-        std::vector<TestDraw> d(1);
-        d[0].verts = &s;
+        std::vector<TestDraw> d = single_draw(s);
         Framebuffer fb(kW, 4);
         RenderOptions o;
         o.level = level;
@@ -202,8 +195,7 @@ TEST(Pixel, DepthIsLinearInWindowSpace) {
     VertexSoup s;
     // z_w from 0.2 (left) to 0.8 (right) with w varying: still linear in x_w.
     s.add({-1, -1, -0.6f, 1}, {1, 1, 1, 1}), s.add({2, -2, 1.2f, 2}, {1, 1, 1, 1}), s.add({2, 2, 1.2f, 2}, {1, 1, 1, 1});
-    std::vector<TestDraw> d(1);
-    d[0].verts = &s;
+    std::vector<TestDraw> d = single_draw(s);
     d[0].setup.depth_func = CompareFunc::Always;
     Framebuffer fb(kS, kS);
     render(fb, d);

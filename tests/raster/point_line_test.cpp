@@ -40,9 +40,7 @@ Drawn draw_window(Primitive prim, const std::vector<glm::vec3>& pts, int size, c
     VertexSoup v;
     for (std::size_t i = 0; i < pts.size(); ++i)
         v.add_window(pts[i].x, pts[i].y, pts[i].z, 1.0f, kW, kW, colors.empty() ? glm::vec4(1) : colors[i]);
-    std::vector<TestDraw> d(1);
-    d[0].verts = &v;
-    d[0].setup.primitives.primitive = prim;
+    std::vector<TestDraw> d = single_draw(v, prim);
     d[0].setup.point_size = d[0].setup.line_width = size;
     Framebuffer fb(kW, kW);
     Drawn r;
@@ -106,21 +104,16 @@ TEST(Points, WidePointVanishesWhenItsCenterLeaves) {
 TEST(Points, DepthIsConstantAndColorIsTheVertexColor) {
     VertexSoup v;
     v.add_window(30.3f, 30.7f, 0.375f, 1.0f, kW, kW, {0.2f, 0.4f, 0.6f, 1.0f});
-    std::vector<TestDraw> d(1);
-    d[0].verts = &v;
-    d[0].setup.primitives.primitive = Primitive::Points;
+    std::vector<TestDraw> d = single_draw(v, Primitive::Points);
     d[0].setup.point_size = 6;
     Framebuffer fb(kW, kW);
     render(fb, d);
-    int n = 0;
-    for (int y = 0; y < kW; ++y)
-        for (int x = 0; x < kW; ++x)
-            if (pixel(fb, x, y).a) {
-                ++n;
-                EXPECT_EQ(fb.depth()[y * kW + x], 0.375f);
-                EXPECT_EQ(pixel(fb, x, y), (Rgba{51, 102, 153, 255}));
-            }
-    EXPECT_EQ(n, 36);
+    const PixelSet drawn = covered(fb);
+    for (auto [x, y] : drawn) {
+        EXPECT_EQ(fb.depth()[y * kW + x], 0.375f);
+        EXPECT_EQ(pixel(fb, x, y), (Rgba{51, 102, 153, 255}));
+    }
+    EXPECT_EQ(drawn.size(), 36u);
 }
 
 // ---- width-1 lines: the diamond-exit rule, by brute force --------------------
@@ -296,9 +289,7 @@ TEST(Lines, WideHorizontalLine) {
 std::vector<Rgba> additive(Primitive prim, const std::vector<glm::vec3>& pts, int width) {
     VertexSoup v;
     for (const glm::vec3& p : pts) v.add_window(p.x, p.y, p.z, 1.0f, kW, kW, glm::vec4(0.25f));
-    std::vector<TestDraw> d(1);
-    d[0].verts = &v;
-    d[0].setup.primitives.primitive = prim;
+    std::vector<TestDraw> d = single_draw(v, prim);
     d[0].setup.line_width = width;
     d[0].setup.blend = BlendMode::Add;
     d[0].setup.depth_test = false;
@@ -369,9 +360,7 @@ TEST(Lines, FlatShadingTakesTheLastVertexAndTheLoopsFirst) {
     v.add_window(4.5f, 10.5f, 0.5f, 1, kW, kW, red);
     v.add_window(20.5f, 10.5f, 0.5f, 1, kW, kW, green);
     v.add_window(20.5f, 30.5f, 0.5f, 1, kW, kW, blue);
-    std::vector<TestDraw> d(1);
-    d[0].verts = &v;
-    d[0].setup.primitives.primitive = Primitive::LineLoop;
+    std::vector<TestDraw> d = single_draw(v, Primitive::LineLoop);
     d[0].setup.shade_model = ShadeModel::Flat;
     Framebuffer fb(kW, kW);
     render(fb, d);
@@ -384,23 +373,18 @@ TEST(Lines, DepthIsLinearAndColorsInterpolateAlongTheLine) {
     VertexSoup v;
     v.add_window(0.5f, 20.25f, 0.0f, 1, kW, kW, {0, 0, 0, 1});
     v.add_window(64.5f, 30.75f, 1.0f, 1, kW, kW, {1, 1, 1, 1});
-    std::vector<TestDraw> d(1);
-    d[0].verts = &v;
-    d[0].setup.primitives.primitive = Primitive::Lines;
+    std::vector<TestDraw> d = single_draw(v, Primitive::Lines);
     d[0].setup.line_width = 5;
     d[0].setup.depth_func = CompareFunc::Always;
     Framebuffer fb(kW, kW);
     render(fb, d);
-    int n = 0;
-    for (int y = 0; y < kW; ++y)
-        for (int x = 0; x < kW; ++x)
-            if (pixel(fb, x, y).a) {
-                ++n;
-                const float t = float(x) / 64.0f;  // along x only, across the width constant
-                EXPECT_NEAR(fb.depth()[y * kW + x], t, 1e-6f);
-                EXPECT_NEAR(pixel(fb, x, y).r, t * 255.0f, 0.51f);
-            }
-    EXPECT_EQ(n, 64 * 5);
+    const PixelSet drawn = covered(fb);
+    for (auto [x, y] : drawn) {
+        const float t = float(x) / 64.0f;  // along x only, across the width constant
+        EXPECT_NEAR(fb.depth()[y * kW + x], t, 1e-6f);
+        EXPECT_NEAR(pixel(fb, x, y).r, t * 255.0f, 0.51f);
+    }
+    EXPECT_EQ(drawn.size(), std::size_t(64 * 5));
 }
 
 // ---- clipping, guard band, bad input -------------------------------------------------
@@ -420,9 +404,7 @@ TEST(Lines, CrossingTheEyePlaneClipsToTheVisiblePart) {
             VertexSoup v;
             v.add(p, glm::vec4(1));
             v.add(q, glm::vec4(1));
-            std::vector<TestDraw> d(1);
-            d[0].verts = &v;
-            d[0].setup.primitives.primitive = Primitive::Lines;
+            std::vector<TestDraw> d = single_draw(v, Primitive::Lines);
             d[0].setup.line_width = 3;
             Framebuffer fb(kW, kW);
             const FrameStats s = render(fb, d);
@@ -477,9 +459,7 @@ TEST(PointsLines, NonFiniteVerticesAreDroppedAndCounted) {
         v.add({nan, 0.1f, 0, 1}, glm::vec4(1));
         v.add({0.3f, inf, 0, 1}, glm::vec4(1));
         v.add({-0.3f, 0.2f, 0, 1}, glm::vec4(1));
-        std::vector<TestDraw> d(1);
-        d[0].verts = &v;
-        d[0].setup.primitives.primitive = prim;
+        std::vector<TestDraw> d = single_draw(v, prim);
         Framebuffer fb(kW, kW);
         const FrameStats s = render(fb, d);
         if (prim == Primitive::Points) {
@@ -511,9 +491,7 @@ TEST(PointsLines, SameBytesAtEveryTileSizeAndSimdLevel) {
                 VertexSoup v;
                 for (std::size_t i = 0; i < pts.size(); ++i)
                     v.add_window(pts[i].x, pts[i].y, pts[i].z, 1.0f, kW, kW, colors[i]);
-                std::vector<TestDraw> d(1);
-                d[0].verts = &v;
-                d[0].setup.primitives.primitive = prim;
+                std::vector<TestDraw> d = single_draw(v, prim);
                 d[0].setup.point_size = d[0].setup.line_width = 7;
                 RenderOptions o;
                 o.level = level;

@@ -24,6 +24,14 @@ struct TestDraw {
     detail::DrawSetup setup;             // primitives are filled in by render()
 };
 
+// A frame of one draw: `verts` as `primitive`, the rest of the setup at its defaults.
+inline std::vector<TestDraw> single_draw(VertexSoup& verts, Primitive primitive = Primitive::Triangles) {
+    std::vector<TestDraw> d(1);
+    d[0].verts = &verts;
+    d[0].setup.primitives.primitive = primitive;
+    return d;
+}
+
 struct RenderOptions {
     int tile_size = 64;
     SimdLevel level = SimdLevel::Auto;
