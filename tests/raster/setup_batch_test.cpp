@@ -4,6 +4,7 @@
 // the lanes must hand over, culled, empty, non-finite), at every SIMD level
 // and under every state that changes setup's decisions.
 #include "raster_harness.h"
+#include "support/expect_stats.h"
 
 #include "binner/frame_bins_impl.h"
 #include "setup/primitive_setup.h"
@@ -143,11 +144,7 @@ TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
                              std::to_string(chunk));
                 Framebuffer got(kW, kH);
                 const FrameStats s = render(mesh, c, level, true, chunk, got);
-                EXPECT_EQ(s.triangles_culled, want.triangles_culled);
-                EXPECT_EQ(s.triangles_drawn, want.triangles_drawn);
-                EXPECT_EQ(s.triangles_dropped, want.triangles_dropped);
-                EXPECT_EQ(s.triangles_clipped, want.triangles_clipped);
-                EXPECT_EQ(s.triangles_rejected, want.triangles_rejected);
+                test::expect_same_triangle_counts(s, want);
                 EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
                 EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
                 if (::testing::Test::HasFailure()) return;
@@ -165,14 +162,8 @@ TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
     draw.primitives.indices = mesh.indices.data();
     draw.primitives.element_count = mesh.indices.size();
     detail::ShadedVertices v = mesh.soup.view();
-    const std::size_t n = detail::padded_vertex_count(v.count);
-    std::vector<std::uint32_t> code(n);
-    std::vector<std::int32_t> wx(n), wy(n);
-    std::vector<float> wz(n);
-    v.outcode = code.data();
-    v.window_x = wx.data();
-    v.window_y = wy.data();
-    v.window_z = wz.data();
+    test::WindowVertexArrays window;
+    window.attach(v);
     detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
     std::size_t blocks[2], records[2];
     for (int batched = 0; batched < 2; ++batched) {
