@@ -67,14 +67,10 @@ TEST(PreciseReference, NamesItsKernelAndRunsOneThread) {
     o.simd = detect_simd_level();
     o.threads = 2;
     o.fast_rsqrt = FastRsqrt::Raw;
-    Device d(o);
+    const Device d(o);
     EXPECT_EQ(d.simd(), SimdLevel::Scalar);
     EXPECT_EQ(d.threads(), 1);
-    const LitScene s = lit_scenes()[0];
-    Framebuffer fb(s.scene.width, s.scene.height);
-    const Frame frame = s.scene.make_frame();
-    FrameStats stats;
-    d.submit(frame, fb, &stats).wait();
+    const FrameStats stats = render_scene(lit_scenes()[0].scene, o).stats;
     ASSERT_FALSE(stats.draw_kernels.empty());
     EXPECT_NE(stats.draw_kernels[0].find("vertex=reference_double"), std::string::npos) << stats.draw_kernels[0];
 }
@@ -146,15 +142,12 @@ TEST(FastMath, KnobsSelectTheirKernels) {
     DeviceOptions o;
     o.fast_rsqrt = FastRsqrt::Raw;
     o.fast_pow = true;
-    Device d(o);
-    Framebuffer fb(s.scene.width, s.scene.height);
-    const Frame frame = s.scene.make_frame();
-    FrameStats stats;
-    d.submit(frame, fb, &stats).wait();
-    ASSERT_FALSE(stats.draw_kernels.empty());
-    EXPECT_NE(stats.draw_kernels[0].find("/rsqrt_fast/pow_fast"), std::string::npos) << stats.draw_kernels[0];
+    const TimedRender fast = render_scene(s.scene, o);
+    ASSERT_FALSE(fast.stats.draw_kernels.empty());
+    EXPECT_NE(fast.stats.draw_kernels[0].find("/rsqrt_fast/pow_fast"), std::string::npos)
+        << fast.stats.draw_kernels[0];
     const TimedRender exact = render_scene(s.scene, DeviceOptions{});
-    EXPECT_NE(fb.read_rgba8_top_down(), exact.rgba);
+    EXPECT_NE(fast.rgba, exact.rgba);
 }
 
 }  // namespace
