@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -181,6 +183,96 @@ TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
     EXPECT_GT(blocks[1], blocks[0] + 300);  // the straddling ones, in 2 or 4 pieces
     EXPECT_LT(records[1], records[0] / 2);  // bigger boxes and handed-over triangles
     EXPECT_GT(records[1], 100u);
+}
+
+// The lanes' BlockRecords are bit for bit those of the per-triangle record
+// (setup_primitive) cut into its blocks (make_block_record), at every level,
+// smooth and flat, two-sided, affine.
+TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
+    for (int variant = 0; variant < 4; ++variant) {
+        Mesh mesh = make_mesh(21 + std::uint32_t(variant), variant == 2);
+        detail::DrawSetup draw;
+        draw.primitives.primitive = Primitive::Triangles;
+        draw.primitives.indices = mesh.indices.data();
+        draw.primitives.element_count = mesh.indices.size();
+        draw.shade_model = variant == 1 ? ShadeModel::Flat : ShadeModel::Smooth;
+        draw.two_sided = variant == 2;
+        draw.affine = variant == 3;
+        detail::ShadedVertices v = mesh.soup.view();
+        const std::size_t n = detail::padded_vertex_count(v.count);
+        std::vector<std::uint32_t> code(n);
+        std::vector<std::int32_t> wx(n), wy(n);
+        std::vector<float> wz(n);
+        v.outcode = code.data();
+        v.window_x = wx.data();
+        v.window_y = wy.data();
+        v.window_z = wz.data();
+        detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
+        const detail::PrimitiveContext ctx = detail::make_primitive_context(draw, v, kW, kH);
+
+        detail::TriangleBatchParams params;
+        params.outcode = v.outcode;
+        params.window_x = v.window_x;
+        params.window_y = v.window_y;
+        params.x1 = kW;
+        params.y1 = kH;
+        detail::SmallTriangleInputs in;
+        in.window_x = v.window_x;
+        in.window_y = v.window_y;
+        in.window_z = v.window_z;
+        in.clip_w = v.clip[3];
+        in.front = v.front;
+        in.back = v.back;
+        in.two_sided = ctx.two_sided;
+        in.smooth = ctx.smooth;
+        in.affine = ctx.affine;
+        const std::size_t triangles = mesh.indices.size() / 3;
+        std::size_t compared = 0;
+        for (SimdLevel level : test::supported_levels()) {
+            const detail::TriangleBatchKernels kernels = detail::triangle_batch_kernels_for(level);
+            for (std::size_t first = 0; first + detail::kTriangleBatch <= triangles; first += detail::kTriangleBatch) {
+                detail::TriangleBatch batch;
+                for (int i = 0; i < detail::kTriangleBatch; ++i)
+                    for (int k = 0; k < 3; ++k) batch.v[k][i] = std::int32_t(mesh.indices[3 * (first + i) + k]);
+                kernels.classify(params, detail::kTriangleBatch, batch);
+                detail::BlockRecord got[4 * detail::kTriangleBatch];
+                const int made = kernels.small_blocks(in, detail::kTriangleBatch, batch, got);
+                int next = 0;
+                for (int i = 0; i < detail::kTriangleBatch; ++i) {
+                    if (batch.kind[i] != detail::kTriangleSmall) continue;
+                    detail::TriangleRecord t[detail::kMaxTrianglesPerPrimitive];
+                    FrameStats stats;
+                    ASSERT_EQ(detail::setup_primitive(ctx, first + std::size_t(i), t, stats), 1);
+                    // t's exact coverage in each block its box overlaps.
+                    int blocks = 0;
+                    // Left blocks first, top first (the kernel's order).
+                    for (int bx = t[0].x0 & ~7; bx < t[0].x1; bx += 8)
+                        for (int by = t[0].y0 & ~7; by < t[0].y1; by += 8) {
+                            std::uint64_t mask = 0;
+                            for (int y = std::max(by, t[0].y0); y < std::min(by + 8, t[0].y1); ++y)
+                                for (int x = std::max(bx, t[0].x0); x < std::min(bx + 8, t[0].x1); ++x) {
+                                    bool in_all = true;
+                                    for (const detail::EdgeFunction& e : t[0].edge)
+                                        in_all = in_all && detail::edge_at(e, std::int64_t(x) * 256, std::int64_t(y) * 256) >= 0;
+                                    if (in_all) mask |= std::uint64_t(1) << (8 * (y - by) + (x - bx));
+                                }
+                            if (!mask) continue;
+                            const detail::BlockRecord want = detail::make_block_record(t[0], bx, by, mask);
+                            ASSERT_LT(next, made);
+                            ASSERT_EQ(std::memcmp(&want, &got[next], sizeof want), 0)
+                                << "level " << int(level) << " triangle " << first + std::size_t(i) << " block " << bx
+                                << "," << by;
+                            ++next;
+                            ++blocks;
+                            ++compared;
+                        }
+                    ASSERT_EQ(blocks, batch.blocks[i]);
+                }
+                ASSERT_EQ(next, made);
+            }
+        }
+        EXPECT_GT(compared, 1000u);
+    }
 }
 
 }  // namespace

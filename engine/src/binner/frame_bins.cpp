@@ -73,8 +73,8 @@ FrameBins::~FrameBins() = default;
 void FrameBins::begin_frame(const TargetInfo& target) {
     Impl& im = *impl_;
     im.target = target;
-    im.classify = classify_triangles_for(target.setup_level == SimdLevel::Auto ? detect_simd_level()
-                                                                                : target.setup_level);
+    im.batch_kernels = triangle_batch_kernels_for(target.setup_level == SimdLevel::Auto ? detect_simd_level()
+                                                                                         : target.setup_level);
     im.tile_shift = std::countr_zero(static_cast<unsigned>(target.tile_size));
     im.tiles_x = (target.width + target.tile_size - 1) >> im.tile_shift;
     im.tiles_y = (target.height + target.tile_size - 1) >> im.tile_shift;
@@ -125,32 +125,27 @@ void setup_one_primitive(const FrameBins::Impl& im, BinChunk& ch, const Primitiv
 }
 
 // Triangles [t, t + count) of a draw without varyings, classified in SIMD
-// lanes first (triangle_batch.h): the same records, counts and order as
-// setup_one_primitive for each.
+// lanes first (triangle_batch.h), small ones set up in lanes too: the same
+// pixels, counts and order as setup_one_primitive for each.
 void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
-                          const TriangleBatchParams& params, std::size_t t, int count, TriangleBatch& batch,
-                          FrameStats& stats) {
+                          const TriangleBatchParams& params, const SmallTriangleInputs& inputs, std::size_t t,
+                          int count, TriangleBatch& batch, BlockRecord* blocks, FrameStats& stats) {
     const PrimitiveStream& prims = ctx.draw->primitives;
     for (int i = 0; i < count; ++i) {
         const std::array<std::uint32_t, 3> idx = triangle_vertices(prims, t + std::size_t(i));
         for (int k = 0; k < 3; ++k) batch.v[k][i] = static_cast<std::int32_t>(idx[k]);
     }
-    im.classify(params, count, batch);
+    im.batch_kernels.classify(params, count, batch);
+    im.batch_kernels.small_blocks(inputs, count, batch, blocks);
+    const BlockRecord* next_block = blocks;
     for (int i = 0; i < count; ++i) {
         switch (batch.kind[i]) {
             case kTriangleCulled: ++stats.triangles_culled; break;
             case kTriangleNoPixels: ++stats.triangles_drawn; break;
-            case kTriangleSmall: {
+            case kTriangleSmall:
                 ++stats.triangles_drawn;
-                const std::uint64_t coverage = (std::uint64_t(std::uint32_t(batch.mask_hi[i])) << 32) |
-                                               std::uint32_t(batch.mask_lo[i]);
-                const std::array<std::uint32_t, 3> idx = {std::uint32_t(batch.v[0][i]), std::uint32_t(batch.v[1][i]),
-                                                          std::uint32_t(batch.v[2][i])};
-                BlockRecord blocks[4];
-                const int n = setup_small_triangle(ctx, idx, batch.area2[i], coverage, batch.x0[i], batch.y0[i], blocks);
-                for (int k = 0; k < n; ++k) push_block(im, ch, blocks[k]);
+                for (int k = 0; k < batch.blocks[i]; ++k) push_block(im, ch, *next_block++);
                 break;
-            }
             default: setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats); break;
         }
     }
@@ -183,10 +178,22 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
         params.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
         params.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
         params.clockwise_front = draw.front_face == FrontFace::CW;
+        SmallTriangleInputs inputs;
+        inputs.window_x = verts.window_x;
+        inputs.window_y = verts.window_y;
+        inputs.window_z = verts.window_z;
+        inputs.clip_w = verts.clip[3];
+        inputs.front = verts.front;
+        inputs.back = verts.back;
+        inputs.two_sided = ctx.two_sided;
+        inputs.smooth = ctx.smooth;
+        inputs.affine = ctx.affine;
+        inputs.clockwise_front = params.clockwise_front;
         TriangleBatch batch;
+        BlockRecord blocks[4 * kTriangleBatch];
         for (std::size_t t = tri_begin; t < tri_end; t += kTriangleBatch) {
             const int count = int(std::min<std::size_t>(kTriangleBatch, tri_end - t));
-            setup_triangle_batch(im, ch, ctx, params, t, count, batch, stats);
+            setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, blocks, stats);
         }
     } else {
         for (std::size_t t = tri_begin; t < tri_end; ++t) setup_one_primitive(im, ch, ctx, t, nv, stats);

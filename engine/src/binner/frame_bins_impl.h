@@ -51,7 +51,7 @@ struct FrameBins::Impl {
     TargetInfo target;
     int tiles_x = 0, tiles_y = 0;
     int tile_shift = 6;  // log2(tile_size)
-    ClassifyTrianglesFn classify = nullptr;  // of target.setup_level
+    TriangleBatchKernels batch_kernels;  // of target.setup_level
 
     std::vector<std::unique_ptr<BinChunk>> chunk_pool;  // grows only; [0, chunk_count) in use
     std::size_t chunk_count = 0;

@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <utility>
 
 namespace tessera::detail {
 
@@ -103,38 +101,6 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
 }
 
 }  // namespace
-
-int setup_small_triangle(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, std::int32_t area2,
-                         std::uint64_t coverage, int x0, int y0, BlockRecord out[4]) {
-    const bool front = (area2 > 0) != (ctx.draw->front_face == FrontFace::CW);
-    WindowVertex tri[3];
-    float rgba[3][4];
-    gather_unclipped(ctx, idx, front, tri, rgba);
-    const float* colors[3] = {rgba[0], rgba[1], rgba[2]};
-    if (area2 < 0) {  // counterclockwise, as setup_triangle makes it
-        std::swap(tri[1], tri[2]);
-        std::swap(colors[1], colors[2]);
-    }
-    TriangleRecord t;
-    set_triangle_planes(tri, std::abs(std::int64_t(area2)), colors, rgba[2], ctx.smooth, t);
-
-    // The box's 8x8 window at (x0, y0) over the up to 2 x 2 aligned blocks
-    // it overlaps: columns c < 8 - sx stay in the left blocks (shifted right
-    // by sx within each row), the others go to the right ones; rows split
-    // likewise at 8 - sy.
-    const int sx = x0 & int(kBlockSize - 1), sy = y0 & int(kBlockSize - 1);
-    const int bx = x0 - sx, by = y0 - sy;
-    const std::uint64_t left_columns = 0x0101010101010101ull * ((1u << (8 - sx)) - 1);
-    const std::uint64_t halves[2] = {(coverage & left_columns) << sx, (coverage & ~left_columns) >> (8 - sx)};
-    int n = 0;
-    for (int h = 0; h < 2; ++h) {
-        const std::uint64_t top = halves[h] << (8 * sy);
-        const std::uint64_t bottom = sy ? halves[h] >> (8 * (8 - sy)) : 0;
-        if (top) out[n++] = make_block_record(t, bx + 8 * h, by, top);
-        if (bottom) out[n++] = make_block_record(t, bx + 8 * h, by + 8, bottom);
-    }
-    return n;
-}
 
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings) {

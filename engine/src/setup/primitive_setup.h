@@ -14,9 +14,7 @@
 
 #include <tessera/device.h>
 
-#include <array>
 #include <cstddef>
-#include <cstdint>
 
 namespace tessera::detail {
 
@@ -48,14 +46,5 @@ inline constexpr int kMaxTrianglesPerPrimitive = kMaxClipVertices - 2;
 // survives culling, even when it covers no pixel center (then no record).
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings = nullptr);
-
-// A kTriangleSmall triangle of a batch (triangle_batch.h), vertices idx of
-// the draw, from twice its signed area and its coverage relative to its box
-// origin (x0, y0) (bit 8 r + c: pixel (x0 + c, y0 + r)): the BlockRecords
-// of the up to 4 blocks it covers, which draw the same pixels as the record
-// setup_primitive gives it (make_block_record). Returns their count (1..4).
-// Draws without varyings only.
-int setup_small_triangle(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, std::int32_t area2,
-                         std::uint64_t coverage, int x0, int y0, BlockRecord out[4]);
 
 }  // namespace tessera::detail

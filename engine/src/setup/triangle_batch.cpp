@@ -1,17 +1,19 @@
-// Dispatch of classify_triangles (triangle_batch.h).
+// Dispatch of the batch kernels (triangle_batch.h).
 #include "setup/triangle_batch.h"
 
 namespace tessera::detail {
 
-ClassifyTrianglesFn classify_triangles_for(SimdLevel level) {
+TriangleBatchKernels triangle_batch_kernels_for(SimdLevel level) {
+#define TESSERA_BATCH_KERNELS(ns) TriangleBatchKernels{&ns::classify_triangles, &ns::small_triangle_blocks}
     switch (level) {
-        case SimdLevel::AVX512: return &isa_avx512::classify_triangles;
-        case SimdLevel::AVX2: return &isa_avx2::classify_triangles;
-        case SimdLevel::SSE4: return &isa_sse4::classify_triangles;
+        case SimdLevel::AVX512: return TESSERA_BATCH_KERNELS(isa_avx512);
+        case SimdLevel::AVX2: return TESSERA_BATCH_KERNELS(isa_avx2);
+        case SimdLevel::SSE4: return TESSERA_BATCH_KERNELS(isa_sse4);
         case SimdLevel::Scalar:
         case SimdLevel::Auto: break;  // Auto is a caller error; scalar runs everywhere
     }
-    return &isa_scalar::classify_triangles;
+    return TESSERA_BATCH_KERNELS(isa_scalar);
+#undef TESSERA_BATCH_KERNELS
 }
 
 }  // namespace tessera::detail

@@ -13,6 +13,7 @@
 
 #include "core/isa.h"
 #include "setup/raster_limits.h"
+#include "setup/triangle_record.h"
 
 #include <tessera/device.h>
 
@@ -60,19 +61,45 @@ struct TriangleBatch {
     alignas(64) std::int32_t y0[kTriangleBatch];
     alignas(64) std::int32_t mask_lo[kTriangleBatch];
     alignas(64) std::int32_t mask_hi[kTriangleBatch];
+    std::uint8_t blocks[kTriangleBatch];  // small_triangle_blocks: BlockRecords of triangle i (0 if not small)
+};
+
+// What small_triangle_blocks reads of a draw (ShadedVertices, DrawSetup).
+struct SmallTriangleInputs {
+    const std::int32_t* window_x = nullptr;
+    const std::int32_t* window_y = nullptr;
+    const float* window_z = nullptr;
+    const float* clip_w = nullptr;          // ShadedVertices::clip[3]
+    const float* const* front = nullptr;    // 4 channels
+    const float* const* back = nullptr;     // 4 channels, with two_sided
+    bool two_sided = false, smooth = true, affine = false, clockwise_front = false;
 };
 
 // Classifies triangles [0, count) of `batch` (count <= kTriangleBatch).
 using ClassifyTrianglesFn = void (*)(const TriangleBatchParams& p, int count, TriangleBatch& batch);
+// For the kTriangleSmall triangles of a classified batch, in triangle order:
+// the record setup_primitive gives each, cut into the up to 4 blocks its
+// pixel box overlaps (make_block_record of each block's part of its
+// coverage; left blocks first, top first), the same bits (the same IEEE
+// double operations, in lanes), into out (room for 4 per small triangle).
+// Sets batch.blocks. Returns how many were written.
+using SmallTriangleBlocksFn = int (*)(const SmallTriangleInputs& in, int count, TriangleBatch& batch,
+                                      BlockRecord* out);
 
-#define TESSERA_DECLARE_BATCH_KERNELS(ns) \
-    namespace ns {                        \
-    void classify_triangles(const TriangleBatchParams& p, int count, TriangleBatch& batch); \
+struct TriangleBatchKernels {
+    ClassifyTrianglesFn classify = nullptr;
+    SmallTriangleBlocksFn small_blocks = nullptr;
+};
+
+#define TESSERA_DECLARE_BATCH_KERNELS(ns)                                                               \
+    namespace ns {                                                                                      \
+    void classify_triangles(const TriangleBatchParams& p, int count, TriangleBatch& batch);             \
+    int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatch& batch, BlockRecord* out); \
     }
 TESSERA_FOR_EACH_ISA(TESSERA_DECLARE_BATCH_KERNELS)
 #undef TESSERA_DECLARE_BATCH_KERNELS
 
 // level must not be Auto.
-ClassifyTrianglesFn classify_triangles_for(SimdLevel level);
+TriangleBatchKernels triangle_batch_kernels_for(SimdLevel level);
 
 }  // namespace tessera::detail
