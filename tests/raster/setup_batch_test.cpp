@@ -199,14 +199,8 @@ TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
         draw.two_sided = variant == 2;
         draw.affine = variant == 3;
         detail::ShadedVertices v = mesh.soup.view();
-        const std::size_t n = detail::padded_vertex_count(v.count);
-        std::vector<std::uint32_t> code(n);
-        std::vector<std::int32_t> wx(n), wy(n);
-        std::vector<float> wz(n);
-        v.outcode = code.data();
-        v.window_x = wx.data();
-        v.window_y = wy.data();
-        v.window_z = wz.data();
+        test::WindowVertexArrays window;
+        window.attach(v);
         detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
         const detail::PrimitiveContext ctx = detail::make_primitive_context(draw, v, kW, kH);
 
