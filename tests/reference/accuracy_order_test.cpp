@@ -15,10 +15,7 @@ namespace {
 conformance::ImageDiff error_against_reference(const ProceduralScene& p, const ReferenceImage& ref,
                                                int erode_pixels = 0) {
     const scene::Scene s = scene::parse_scene(p.json(), ".");
-    const TimedRender r = render_scene(s, DeviceOptions{});
-    auto mask = mask_and(mask_from_alpha(r.rgba), mask_full_coverage(ref));
-    if (erode_pixels > 0) mask = mask_erode(mask, p.width, p.height, erode_pixels);
-    return conformance::compare_rgba8_masked(r.rgba, ref.rgba, p.width, p.height, mask);
+    return error_inside_both(render_scene(s, DeviceOptions{}).rgba, ref, p.width, p.height, erode_pixels);
 }
 
 class AccuracyOrder : public ::testing::TestWithParam<ShapeKind> {};

@@ -34,8 +34,7 @@ conformance::ImageDiff error_against_reference(const ProceduralScene& p, const R
                                                std::string* kernels = nullptr) {
     const TimedRender r = render_scene(normalized_scene(p), DeviceOptions{});
     if (kernels && !r.stats.draw_kernels.empty()) *kernels = r.stats.draw_kernels[0];
-    const auto mask = mask_and(mask_from_alpha(r.rgba), mask_full_coverage(ref));
-    return conformance::compare_rgba8_masked(r.rgba, ref.rgba, p.width, p.height, mask);
+    return error_inside_both(r.rgba, ref, p.width, p.height);
 }
 
 class PhongOrder : public ::testing::TestWithParam<ShapeKind> {};

@@ -24,6 +24,13 @@ TimedRender render_scene(const scene::Scene& scene, const DeviceOptions& options
     return r;
 }
 
+conformance::ImageDiff error_inside_both(const std::vector<std::uint8_t>& rgba, const ReferenceImage& ref, int width,
+                                         int height, int erode_pixels) {
+    auto mask = mask_and(mask_from_alpha(rgba), mask_full_coverage(ref));
+    if (erode_pixels > 0) mask = mask_erode(mask, width, height, erode_pixels);
+    return conformance::compare_rgba8_masked(rgba, ref.rgba, width, height, mask);
+}
+
 std::string ProceduralScene::json() const {
     const std::string n = std::to_string(segments), half = std::to_string(std::max(segments / 2, 2));
     const std::string mesh = kind == ShapeKind::Sphere

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "analytic_reference.h"
+#include "image_compare.h"
 
 #include <tessera/scene/scene.h>
 #include <tessera/tessera.h>
@@ -51,5 +52,12 @@ std::vector<AnalyticObject> analytic_objects(const scene::Scene& scene, const st
 
 // The analytic reference of a ProceduralScene (one sample per pixel center).
 ReferenceImage render_reference(const ProceduralScene& p, int samples_per_axis = 1);
+
+// Error of `rgba` (a render of a ProceduralScene, top row first) against
+// its analytic reference over the pixels both cover: drawn by tessera
+// (alpha != 0) and fully covered in the reference, eroded by `erode_pixels`
+// when > 0. A coarse silhouette does not count, only the shading inside it.
+conformance::ImageDiff error_inside_both(const std::vector<std::uint8_t>& rgba, const ReferenceImage& ref, int width,
+                                         int height, int erode_pixels = 0);
 
 }  // namespace tessera::reference
