@@ -53,14 +53,6 @@ std::string binary_ply(bool little) {
     return s;
 }
 
-MeshData load(const TempDir& dir, const std::string& file, const std::string& keys = "") {
-    return mesh_of(R"({"file": ")" + file + R"("})", keys, dir.path());
-}
-
-std::string load_error(const TempDir& dir, const std::string& file, const std::string& keys = "") {
-    return error_of(document(object(R"({"file": ")" + file + R"("})", keys)), dir.path());
-}
-
 void expect_binary_ply_mesh(const MeshData& m) {
     ASSERT_EQ(m.positions.size(), 5u);
     EXPECT_EQ(m.positions[4], glm::vec4(2, 0, 0, 1));
@@ -75,13 +67,13 @@ void expect_binary_ply_mesh(const MeshData& m) {
 TEST(ScenePly, BinaryLittleEndianFaces) {
     TempDir dir;
     dir.write("m.ply", binary_ply(true));
-    expect_binary_ply_mesh(load(dir, "m.ply"));
+    expect_binary_ply_mesh(mesh_file(dir, "m.ply"));
 }
 
 TEST(ScenePly, BinaryBigEndianFaces) {
     TempDir dir;
     dir.write("m.ply", binary_ply(false));
-    expect_binary_ply_mesh(load(dir, "m.ply"));
+    expect_binary_ply_mesh(mesh_file(dir, "m.ply"));
 }
 
 TEST(ScenePly, AsciiWithNormalsAndFloatColors) {
@@ -93,7 +85,7 @@ TEST(ScenePly, AsciiWithNormalsAndFloatColors) {
               "element face 1\r\nproperty list uchar int vertex_index\r\nend_header\r\n"
               "0 0 0  0 0 1  1 0 0 0.5\r\n1 0 0  0 0 1  0 1 0 1\r\n+1 1 0  0 0.5 1  0 0 1 1\r\n"
               "0 1e0 0  0 0 1  2 2 2 2\r\n4 0 1 2 3\r\n");
-    const MeshData m = load(dir, "m.ply");
+    const MeshData m = mesh_file(dir, "m.ply");
     ASSERT_EQ(m.positions.size(), 4u);
     EXPECT_EQ(m.positions[2], glm::vec4(1, 1, 0, 1));
     EXPECT_EQ(m.normals[2], glm::vec3(0, 0.5f, 1));  // the file's normals ("auto")
@@ -101,7 +93,7 @@ TEST(ScenePly, AsciiWithNormalsAndFloatColors) {
     EXPECT_EQ(m.colors[3], glm::vec4(2, 2, 2, 2));  // float colors as they are
     EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
     // Generated instead: the file's normals are ignored.
-    const MeshData g = load(dir, "m.ply", R"("normals": "average")");
+    const MeshData g = mesh_file(dir, "m.ply", R"("normals": "average")");
     EXPECT_EQ(g.normals[2], glm::vec3(0, 0, 1));
 }
 
@@ -113,7 +105,7 @@ TEST(ScenePly, TristripsWithRestarts) {
               "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
               "0 0 0\n1 0 0\n0 1 0\n1 1 0\n5 0 0\n6 0 0\n5 1 0\n9 9 9\n"
               "11 0 1 2 3 -1 4 5 6 -1 7 -1\n");
-    const MeshData m = load(dir, "s.ply");
+    const MeshData m = mesh_file(dir, "s.ply");
     EXPECT_EQ(m.primitive, tessera::scene::PrimitiveKind::Triangles);
     // Odd strip triangles are (i+1, i, i+2): same winding, provoking vertex last.
     EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3, 4, 5, 6}));
@@ -131,27 +123,25 @@ TEST(ScenePly, TristripsWithRestarts) {
     put<std::uint8_t>(b, 4, false);
     for (std::int16_t i : {-1, 4, 5, 6}) put(b, i, false);
     dir.write("b.ply", b);
-    EXPECT_EQ(load(dir, "b.ply").indices, m.indices);
+    EXPECT_EQ(mesh_file(dir, "b.ply").indices, m.indices);
 }
 
 TEST(ScenePly, TruncatedFilesAreErrorsNamingTheFile) {
     TempDir dir;
     std::string ply = binary_ply(true);
     dir.write("cut.ply", ply.substr(0, ply.size() - 3));
-    const std::string e = load_error(dir, "cut.ply");
-    EXPECT_TRUE(starts_with(e, "objects[0].mesh.file: " + (dir.path() / "cut.ply").string() + ": truncated PLY data (in face 1)"))
+    const std::string e = mesh_file_error(dir, "cut.ply");
+    EXPECT_TRUE(starts_with(e, mesh_file_error_prefix(dir, "cut.ply") + "truncated PLY data (in face 1)"))
         << e;
     dir.write("cut2.ply", ply.substr(0, ply.find("end_header") + 11 + 30));
-    EXPECT_TRUE(starts_with(load_error(dir, "cut2.ply"), "objects[0].mesh.file: " + (dir.path() / "cut2.ply").string() +
-                                                             ": truncated PLY data (in vertex 1)"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "cut2.ply"), mesh_file_error_prefix(dir, "cut2.ply") + "truncated PLY data (in vertex 1)"));
     dir.write("cut3.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                           "end_header\n0 0 0\n1 0 0\n0 1\n");
-    EXPECT_TRUE(starts_with(load_error(dir, "cut3.ply"), "objects[0].mesh.file: " + (dir.path() / "cut3.ply").string() +
-                                                             ": truncated PLY data (in vertex 2)"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "cut3.ply"), mesh_file_error_prefix(dir, "cut3.ply") + "truncated PLY data (in vertex 2)"));
     // A header that promises far more than the file holds.
     dir.write("lie.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
                          "property float y\nproperty float z\nend_header\n0000");
-    EXPECT_TRUE(starts_with(load_error(dir, "lie.ply"), "objects[0].mesh.file: "));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "lie.ply"), "objects[0].mesh.file: "));
 }
 
 TEST(ScenePly, IndexAndFaceErrors) {
@@ -160,27 +150,22 @@ TEST(ScenePly, IndexAndFaceErrors) {
                                "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
                                "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     dir.write("range.ply", header + "3 0 1 3\n");
-    EXPECT_TRUE(starts_with(load_error(dir, "range.ply"), "objects[0].mesh.file: " + (dir.path() / "range.ply").string() +
-                                                              ": face 1 references vertex 3, but the file has 3 vertices"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "range.ply"), mesh_file_error_prefix(dir, "range.ply") + "face 1 references vertex 3, but the file has 3 vertices"));
     dir.write("negative.ply", header + "3 0 -1 2\n");
-    EXPECT_TRUE(starts_with(load_error(dir, "negative.ply"), "objects[0].mesh.file: " +
-                                                                 (dir.path() / "negative.ply").string() +
-                                                                 ": face 1 references vertex -1"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "negative.ply"), mesh_file_error_prefix(dir, "negative.ply") + "face 1 references vertex -1"));
     dir.write("two.ply", header + "2 0 1\n");
-    EXPECT_TRUE(starts_with(load_error(dir, "two.ply"), "objects[0].mesh.file: " + (dir.path() / "two.ply").string() +
-                                                            ": face 1 has 2 vertices (at least 3 needed)"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "two.ply"), mesh_file_error_prefix(dir, "two.ply") + "face 1 has 2 vertices (at least 3 needed)"));
     dir.write("word.ply", header + "3 0 one 2\n");
-    EXPECT_TRUE(starts_with(load_error(dir, "word.ply"), "objects[0].mesh.file: " + (dir.path() / "word.ply").string() +
-                                                             ": bad PLY number 'one'"));
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "word.ply"), mesh_file_error_prefix(dir, "word.ply") + "bad PLY number 'one'"));
 }
 
 TEST(ScenePly, HeaderErrors) {
     TempDir dir;
     const auto error_for = [&](const std::string& text) {
         dir.write("h.ply", text);
-        return load_error(dir, "h.ply");
+        return mesh_file_error(dir, "h.ply");
     };
-    const std::string prefix = "objects[0].mesh.file: " + (dir.path() / "h.ply").string() + ": ";
+    const std::string prefix = mesh_file_error_prefix(dir, "h.ply");
     EXPECT_TRUE(starts_with(error_for("plx\n"), prefix + "not a PLY file"));
     EXPECT_TRUE(starts_with(error_for("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
                             prefix + "malformed PLY header: no end_header line"));
@@ -209,7 +194,7 @@ TEST(ScenePly, NonFiniteCoordinatesAreAccepted) {
                          "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
                          "0 0 0\n1 0 0\n0 1 0\nnan 5 5\n1 1 0\n-inf 0 0\n"
                          "3 0 1 3\n3 0 5 2\n3 0 1 2\n3 1 4 2\n");
-    const MeshData m = load(dir, "nan.ply");
+    const MeshData m = mesh_file(dir, "nan.ply");
     EXPECT_TRUE(std::isnan(m.positions[3].x));
     EXPECT_EQ(m.positions[5].x, -INFINITY);
     EXPECT_EQ(m.indices.size(), 12u);
@@ -225,7 +210,7 @@ TEST(ScenePly, NonFiniteCoordinatesAreAccepted) {
     put<std::uint8_t>(b, 3, true);
     for (std::int32_t i : {0, 1, 2}) put(b, i, true);
     dir.write("nanb.ply", b);
-    EXPECT_TRUE(std::isnan(load(dir, "nanb.ply").positions[0].x));
+    EXPECT_TRUE(std::isnan(mesh_file(dir, "nanb.ply").positions[0].x));
 }
 
 void write_gzip(const fs::path& path, const std::string& bytes) {
@@ -238,24 +223,24 @@ void write_gzip(const fs::path& path, const std::string& bytes) {
 TEST(ScenePly, GzipCompressed) {
     TempDir dir;
     write_gzip(dir.path() / "m.ply.gz", binary_ply(false));
-    expect_binary_ply_mesh(load(dir, "m.ply.gz"));
+    expect_binary_ply_mesh(mesh_file(dir, "m.ply.gz"));
     // A damaged gzip stream is an error naming the file.
     std::ifstream in(dir.path() / "m.ply.gz", std::ios::binary);
     std::string gz((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     dir.write("cut.ply.gz", gz.substr(0, gz.size() / 2));
-    EXPECT_TRUE(starts_with(load_error(dir, "cut.ply.gz"), "objects[0].mesh.file: '" + (dir.path() / "cut.ply.gz").string() +
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "cut.ply.gz"), "objects[0].mesh.file: '" + (dir.path() / "cut.ply.gz").string() +
                                                                "': corrupt gzip data"))
-        << load_error(dir, "cut.ply.gz");
+        << mesh_file_error(dir, "cut.ply.gz");
 }
 
 TEST(ScenePly, MissingFileOrUnknownTypeNamesBothPaths) {
     TempDir dir;
-    const std::string e = load_error(dir, "sub/../nothing.ply");
+    const std::string e = mesh_file_error(dir, "sub/../nothing.ply");
     EXPECT_TRUE(starts_with(e, "objects[0].mesh.file: cannot open '" + (dir.path() / "nothing.ply").string() +
                                    "': no such file"))
         << e;
     dir.write("m.stl", "solid");
-    EXPECT_TRUE(starts_with(load_error(dir, "m.stl"), "objects[0].mesh.file: '" + (dir.path() / "m.stl").string() +
+    EXPECT_TRUE(starts_with(mesh_file_error(dir, "m.stl"), "objects[0].mesh.file: '" + (dir.path() / "m.stl").string() +
                                                           "': unknown mesh file type"));
     EXPECT_TRUE(starts_with(error_of(document(object(R"({"file": 3})")), dir.path()),
                             "objects[0].mesh.file: must be a string"));

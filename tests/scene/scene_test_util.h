@@ -98,4 +98,17 @@ inline tessera::scene::MeshData mesh_of(const std::string& mesh_json, const std:
     return s.objects.at(0).mesh;
 }
 
+// The single object's mesh read from `file` in `dir` ({"file": file}), the
+// object's further keys `keys`; and the error of loading it.
+inline tessera::scene::MeshData mesh_file(const TempDir& dir, const std::string& file, const std::string& keys = "") {
+    return mesh_of(R"({"file": ")" + file + R"("})", keys, dir.path());
+}
+inline std::string mesh_file_error(const TempDir& dir, const std::string& file, const std::string& keys = "") {
+    return error_of(document(object(R"({"file": ")" + file + R"("})", keys)), dir.path());
+}
+// How the error about the contents of `file` in `dir` begins.
+inline std::string mesh_file_error_prefix(const TempDir& dir, const std::string& file) {
+    return "objects[0].mesh.file: " + (dir.path() / file).string() + ": ";
+}
+
 }  // namespace scene_test
