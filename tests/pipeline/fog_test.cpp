@@ -11,6 +11,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -119,25 +121,28 @@ void expect_fog_matches_double(const Fog& fog, ShadeModel shade) {
     }
 }
 
-TEST(Fog, LinearMatchesDoublePerPixel) {
-    Fog fog{true, FogMode::Linear, {0.2f, 0.4f, 0.8f, 1.0f}, 1.0f, 2.0f, 14.0f};
-    expect_fog_matches_double(fog, ShadeModel::Smooth);
-}
+// Every mode, and flat shading (whose fog still follows the interpolated depth).
+struct FogCase {
+    const char* name;
+    Fog fog;
+    ShadeModel shade;
+};
+void PrintTo(const FogCase& c, std::ostream* os) { *os << c.name; }
 
-TEST(Fog, ExpMatchesDoublePerPixel) {
-    Fog fog{true, FogMode::Exp, {0.2f, 0.4f, 0.8f, 1.0f}, 0.15f, 0.0f, 1.0f};
-    expect_fog_matches_double(fog, ShadeModel::Smooth);
-}
+class FogMatchesDouble : public ::testing::TestWithParam<FogCase> {};
 
-TEST(Fog, Exp2MatchesDoublePerPixel) {
-    Fog fog{true, FogMode::Exp2, {1.0f, 1.0f, 1.0f, 1.0f}, 0.12f, 0.0f, 1.0f};
-    expect_fog_matches_double(fog, ShadeModel::Smooth);
-}
+TEST_P(FogMatchesDouble, PerPixel) { expect_fog_matches_double(GetParam().fog, GetParam().shade); }
 
-TEST(Fog, FlatShadingStillInterpolatesTheDepth) {
-    Fog fog{true, FogMode::Linear, {0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 1.0f, 25.0f};
-    expect_fog_matches_double(fog, ShadeModel::Flat);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Fog, FogMatchesDouble,
+    ::testing::Values(
+        FogCase{"Linear", {true, FogMode::Linear, {0.2f, 0.4f, 0.8f, 1.0f}, 1.0f, 2.0f, 14.0f}, ShadeModel::Smooth},
+        FogCase{"Exp", {true, FogMode::Exp, {0.2f, 0.4f, 0.8f, 1.0f}, 0.15f, 0.0f, 1.0f}, ShadeModel::Smooth},
+        FogCase{"Exp2", {true, FogMode::Exp2, {1.0f, 1.0f, 1.0f, 1.0f}, 0.12f, 0.0f, 1.0f}, ShadeModel::Smooth},
+        FogCase{"FlatShadingStillInterpolatesTheDepth",
+                {true, FogMode::Linear, {0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 1.0f, 25.0f},
+                ShadeModel::Flat}),
+    [](const ::testing::TestParamInfo<FogCase>& c) { return std::string(c.param.name); });
 
 TEST(Fog, ColorIsClampedAndAlphaUntouched) {
     // Fog color outside [0, 1] is clamped; linear fog reaching 0 gives the fog color.
