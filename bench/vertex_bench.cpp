@@ -38,6 +38,14 @@ DrawState base_state() {
     return s;
 }
 
+// base_state() with a Blinn-Phong highlight in the material.
+DrawState specular_state() {
+    DrawState s = base_state();
+    s.front_material.specular = {0.6f, 0.6f, 0.6f, 1.0f};
+    s.front_material.shininess = 32.0f;
+    return s;
+}
+
 Light directional(glm::vec3 from, bool specular) {
     Light l;
     l.position = glm::vec4(glm::normalize(from), 0.0f);
@@ -81,9 +89,7 @@ std::vector<Config> configs() {
              return s;
          }},
         {"3_lights_specular_point_spot", [] {
-             DrawState s = base_state();
-             s.front_material.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-             s.front_material.shininess = 32.0f;
+             DrawState s = specular_state();
              s.lights[0] = directional({1, 1, 1}, true);
              s.lights[1] = point({-2, 1, 2});
              s.lights[2] = spot({2, 2, 2}, {-1, -1, -1});
@@ -91,9 +97,7 @@ std::vector<Config> configs() {
              return s;
          }},
         {"8_lights", [] {
-             DrawState s = base_state();
-             s.front_material.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-             s.front_material.shininess = 32.0f;
+             DrawState s = specular_state();
              for (int i = 0; i < 8; ++i) {
                  const float a = 0.785f * float(i);
                  const glm::vec3 p(2.0f * std::cos(a), 1.0f, 2.0f * std::sin(a));
