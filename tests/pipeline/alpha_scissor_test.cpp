@@ -1,5 +1,6 @@
 // Alpha test and scissor (state.h) end to end through the public API.
 #include "quad_draw.h"
+#include "support/simd_levels.h"
 
 #include <tessera/tessera.h>
 
@@ -212,11 +213,9 @@ TEST(FragmentOps, DeterministicAcrossThreadsTilesAndLevels) {
         frame.draws.push_back(d);
     }
     std::vector<std::uint8_t> first;
-    const SimdLevel best = detect_simd_level();
     for (int threads : {1, 2, 3})
         for (int tile : {16, 32, 256})
-            for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512}) {
-                if (int(level) > int(best)) continue;
+            for (SimdLevel level : test::supported_levels()) {
                 DeviceOptions o;
                 o.threads = threads;
                 o.tile_size = tile;

@@ -2,6 +2,7 @@
 // double-precision evaluation of the eye depth and the fog equation per
 // pixel, flat shading, clipping, w != 1, and fog that changes nothing.
 #include "quad_draw.h"
+#include "support/simd_levels.h"
 
 #include <tessera/tessera.h>
 
@@ -73,8 +74,6 @@ Frame frame_of(const Draw& d) {
     return f;
 }
 
-const SimdLevel kLevels[] = {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512};
-
 // Every covered pixel within 1/255 of f c + (1 - f) fog.color, f from the
 // exact eye depth; every level gives the same bytes.
 void expect_fog_matches_double(const Fog& fog, ShadeModel shade) {
@@ -83,8 +82,7 @@ void expect_fog_matches_double(const Fog& fog, ShadeModel shade) {
     Draw d = floor.draw(color, fog);
     d.state.shade_model = shade;
     std::vector<std::uint8_t> first;
-    for (SimdLevel level : kLevels) {
-        if (level != SimdLevel::Scalar && detect_simd_level() < level) continue;
+    for (SimdLevel level : test::supported_levels()) {
         DeviceOptions o;
         o.simd = level;
         FrameStats st;

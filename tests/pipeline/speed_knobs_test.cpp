@@ -1,5 +1,7 @@
 // The speed knobs of DeviceOptions that move pixels, through the public API:
 // affine interpolation and 4-bit subpixels. (Fast math: tests/reference.)
+#include "support/simd_levels.h"
+
 #include <tessera/tessera.h>
 
 #include <gtest/gtest.h>
@@ -15,13 +17,6 @@
 namespace {
 
 using namespace tessera;
-
-std::vector<SimdLevel> levels() {
-    std::vector<SimdLevel> v;
-    for (SimdLevel l : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
-        if (int(l) <= int(detect_simd_level())) v.push_back(l);
-    return v;
-}
 
 // Unlit triangles given directly in clip space (identity matrices).
 struct ClipMesh {
@@ -113,7 +108,7 @@ int max_error(const ClipMesh& m, const std::vector<std::uint8_t>& img, int& pixe
 
 TEST(AffineInterpolation, IsWorseThanPerspectiveCorrectOnATiltedPlane) {
     const ClipMesh m = tilted_triangle(6.0f);
-    for (SimdLevel level : levels()) {
+    for (SimdLevel level : test::supported_levels()) {
         DeviceOptions persp;
         persp.simd = level;
         DeviceOptions affine = persp;
@@ -135,7 +130,7 @@ TEST(AffineInterpolation, IsWorseThanPerspectiveCorrectOnATiltedPlane) {
 
 TEST(AffineInterpolation, IsIdenticalOnAPlaneParallelToTheScreen) {
     const ClipMesh m = screen_parallel_triangle();
-    for (SimdLevel level : levels()) {
+    for (SimdLevel level : test::supported_levels()) {
         DeviceOptions persp;
         persp.simd = level;
         DeviceOptions affine = persp;
@@ -169,7 +164,7 @@ glm::vec4 window_to_clip(float xw, float yw, float w, int width, int height) {
 TEST(SubpixelBits, FourBitsStayWatertight) {
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> jitter(-0.2f, 0.2f), wdist(0.5f, 2.0f);
-    for (SimdLevel level : levels()) {
+    for (SimdLevel level : test::supported_levels()) {
         DeviceOptions o;
         o.simd = level;
         o.subpixel_bits = 4;

@@ -3,6 +3,7 @@
 // rasterize_tile into a Framebuffer.
 #pragma once
 
+#include "support/simd_levels.h"
 #include "support/vertex_soup.h"
 
 #include <tessera/device.h>
@@ -90,14 +91,6 @@ inline Rgba pixel(const Framebuffer& fb, int x, int y) {  // window coordinates,
 }
 
 inline std::vector<std::uint8_t> bytes(const Framebuffer& fb) { return fb.read_rgba8_top_down(); }
-
-inline std::vector<SimdLevel> supported_levels() {
-    std::vector<SimdLevel> v{SimdLevel::Scalar};
-    const SimdLevel best = detect_simd_level();
-    for (SimdLevel l : {SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
-        if (static_cast<int>(l) <= static_cast<int>(best)) v.push_back(l);
-    return v;
-}
 
 // The spec's rule, written independently of the engine (pipeline.md 6):
 // snap (x_w - 0.5) * 256 to nearest, pixel center (i, j) at (256 i, 256 j);

@@ -4,6 +4,7 @@
 
 #include "analytic_reference.h"
 #include "image_compare.h"
+#include "support/simd_levels.h"
 
 #include <tessera/scene/scene.h>
 #include <tessera/tessera.h>
@@ -40,12 +41,7 @@ struct ProceduralScene {
 };
 
 // Every SIMD level this CPU runs, scalar first.
-inline std::vector<SimdLevel> supported_levels() {
-    std::vector<SimdLevel> v;
-    for (SimdLevel l : {SimdLevel::Scalar, SimdLevel::SSE4, SimdLevel::AVX2, SimdLevel::AVX512})
-        if (int(l) <= int(detect_simd_level())) v.push_back(l);
-    return v;
-}
+using test::supported_levels;
 
 // The analytic objects of a loaded scene: object i with shapes[i].
 std::vector<AnalyticObject> analytic_objects(const scene::Scene& scene, const std::vector<AnalyticShape>& shapes);
