@@ -27,25 +27,13 @@ using namespace tessera;
 constexpr int kWidth = 200, kHeight = 150;
 constexpr std::size_t kTinyBudget = 1;  // every batch is one chunk
 
-struct Geometry {
-    std::vector<glm::vec4> positions;
-    std::vector<glm::vec3> normals;
-    std::vector<glm::vec4> colors;
-    std::vector<glm::vec2> texcoords;
-    std::vector<std::uint32_t> indices;
-    Mesh mesh(Primitive p = Primitive::Triangles) const {
-        Mesh m;
-        m.primitive = p;
-        m.positions = positions.data();
-        m.normals = normals.empty() ? nullptr : normals.data();
-        m.colors = colors.empty() ? nullptr : colors.data();
-        m.vertex_count = positions.size();
-        m.indices = indices.empty() ? nullptr : indices.data();
-        m.index_count = indices.size();
-        m.texcoords = texcoords.empty() ? nullptr : texcoords.data();
-        return m;
-    }
-};
+using Geometry = MeshBuffer;
+
+Mesh view_as(const Geometry& g, Primitive p) {
+    Mesh m = g.view();
+    m.primitive = p;
+    return m;
+}
 
 // An n x n grid of quads over [lo, hi]^2 in NDC, depth and colors varying.
 Geometry grid(int n, float lo, float hi, std::mt19937& rng) {
@@ -112,16 +100,16 @@ struct Scene {
         for (int i = 0; i < 30; ++i) geometry.push_back(random_triangles(12, rng));
         const Geometry& g = geometry[0];
 
-        Draw base = unlit(g.mesh(), BlendMode::Alpha);
+        Draw base = unlit(g.view(), BlendMode::Alpha);
         base.state.depth_test = false;
         frame.draws.push_back(base);
 
-        Draw depth = unlit(geometry[1].mesh(), BlendMode::Add);
+        Draw depth = unlit(geometry[1].view(), BlendMode::Add);
         depth.state.depth_func = CompareFunc::LEqual;
         frame.draws.push_back(depth);
 
         Draw lit;
-        lit.mesh = geometry[2].mesh();
+        lit.mesh = geometry[2].view();
         lit.state.projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.5f, 10.0f);
         lit.state.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2.5f));
         lit.state.lights[0].position = glm::vec4(0.3f, 0.5f, 1.0f, 0.0f);
@@ -133,23 +121,23 @@ struct Scene {
         lit.state.texture_unit.min_filter = TextureFilter::LinearMipmapLinear;
         frame.draws.push_back(lit);
 
-        Draw points = unlit(geometry[3].mesh(Primitive::Points), BlendMode::Alpha);
+        Draw points = unlit(view_as(geometry[3], Primitive::Points), BlendMode::Alpha);
         points.state.point_size = 3.0f;
         frame.draws.push_back(points);
-        Draw lines = unlit(geometry[3].mesh(Primitive::LineStrip), BlendMode::Add);
+        Draw lines = unlit(view_as(geometry[3], Primitive::LineStrip), BlendMode::Add);
         lines.state.line_width = 2.0f;
         frame.draws.push_back(lines);
 
-        Draw outside = unlit(geometry[4].mesh(), BlendMode::None);
+        Draw outside = unlit(geometry[4].view(), BlendMode::None);
         outside.state.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 5.0f));  // behind the far plane
         frame.draws.push_back(outside);
-        Draw empty = unlit(geometry[4].mesh(), BlendMode::None);
+        Draw empty = unlit(geometry[4].view(), BlendMode::None);
         empty.mesh.index_count = 0;  // indices given, none drawn
         empty.mesh.indices = nullptr;
         empty.mesh.vertex_count = 2;
         frame.draws.push_back(empty);
         for (std::size_t i = 5; i < geometry.size(); ++i)
-            frame.draws.push_back(unlit(geometry[i].mesh(), i % 2 ? BlendMode::Alpha : BlendMode::Add));
+            frame.draws.push_back(unlit(geometry[i].view(), i % 2 ? BlendMode::Alpha : BlendMode::Add));
         frame.clear_color = {0.1f, 0.2f, 0.3f, 1.0f};
 
         // Chunks: 9800, 2500, 3000 triangles, 600 points, 599 lines, then
@@ -281,7 +269,7 @@ TEST(Batches, BinsOfABatchStayNearTheBudget) {
     std::mt19937 rng(3);
     const Geometry g = grid(200, -1.0f, 1.0f, rng);  // 80,000 triangles of ~1x0.75 pixels: 40 chunks
     Frame frame;
-    frame.draws.push_back(unlit(g.mesh(), BlendMode::None));
+    frame.draws.push_back(unlit(g.view(), BlendMode::None));
     const Result whole = render(frame, options(2, 64, DeviceOptions{}.bin_budget_bytes));
     ASSERT_EQ(whole.stats.batches, 1u);
     const std::uint64_t total = whole.stats.batch_bin_bytes_max, per_chunk = total / 40;

@@ -19,20 +19,12 @@ namespace {
 using namespace tessera;
 
 // Unlit triangles given directly in clip space (identity matrices).
-struct ClipMesh {
-    std::vector<glm::vec4> positions, colors;
-    std::vector<std::uint32_t> indices;
-    Primitive primitive = Primitive::Triangles;
+struct ClipMesh : MeshBuffer {
     BlendMode blend = BlendMode::None;
 
     Frame frame() const {
         Draw d;
-        d.mesh.primitive = primitive;
-        d.mesh.positions = positions.data();
-        d.mesh.colors = colors.data();
-        d.mesh.vertex_count = positions.size();
-        d.mesh.indices = indices.empty() ? nullptr : indices.data();
-        d.mesh.index_count = indices.size();
+        d.mesh = view();
         d.state.lighting = false;
         d.state.depth_test = false;
         d.state.blend = blend;

@@ -70,7 +70,7 @@ TEST(ExtremeSizes, LargestImage) {
     Device device;
     Frame frame;
     frame.clear_color = {0, 0, 1, 1};
-    frame.draws.push_back({g.mesh(), counting(window_ortho(kSize, kSize))});
+    frame.draws.push_back({g.view(), counting(window_ortho(kSize, kSize))});
     FrameStats stats;
     device.submit(frame, fb, &stats).wait();
     auto red = [&](int x, int y) { return fb.color_row(y)[4 * x]; };

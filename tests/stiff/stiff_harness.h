@@ -17,22 +17,8 @@ namespace stiff {
 
 using namespace tessera;
 
-struct Geometry {
-    Primitive primitive = Primitive::Triangles;
-    std::vector<glm::vec4> positions;
-    std::vector<glm::vec3> normals;
-    std::vector<std::uint32_t> indices;
-
-    Mesh mesh() const {
-        Mesh m;
-        m.primitive = primitive;
-        m.positions = positions.data();
-        m.normals = normals.empty() ? nullptr : normals.data();
-        m.vertex_count = positions.size();
-        m.indices = indices.empty() ? nullptr : indices.data();
-        m.index_count = indices.size();
-        return m;
-    }
+// Owned arrays (drawn through view()).
+struct Geometry : MeshBuffer {
     // A convex polygon as a fan from its first vertex.
     static Geometry fan(const std::vector<glm::dvec3>& polygon) {
         Geometry g;
@@ -92,7 +78,7 @@ inline Result render(int width, int height, const std::vector<Item>& items, cons
     Framebuffer fb(width, height);
     Frame frame;
     frame.clear_color = clear;
-    for (const Item& it : items) frame.draws.push_back({it.geometry.mesh(), it.state});
+    for (const Item& it : items) frame.draws.push_back({it.geometry.view(), it.state});
     Result r;
     device.submit(frame, fb, &r.stats).wait();
     r.width = width;
