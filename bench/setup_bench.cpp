@@ -103,9 +103,7 @@ void BM_Setup(benchmark::State& state, Soup (*make)()) {
     const detail::WindowVerticesFn window_vertices = detail::window_vertices_for(detect_simd_level());
     const detail::WindowParams window_params = detail::make_window_params(0, kWidth, kHeight);
     detail::DrawSetup draw;
-    draw.primitives.primitive = Primitive::Triangles;
-    draw.primitives.indices = soup.indices.empty() ? nullptr : soup.indices.data();
-    draw.primitives.element_count = soup.indices.empty() ? verts.count : soup.indices.size();
+    draw.primitives = test::primitive_stream(Primitive::Triangles, soup.indices, verts.count);
     const std::size_t triangles = detail::primitive_count(draw.primitives);
 
     detail::FrameBins bins;

@@ -69,8 +69,7 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
         td.setup.draw_index = std::uint32_t(d);
         td.setup.two_sided = td.verts->two_sided;
         td.setup.clip_plane_count = td.verts->planes;
-        td.setup.primitives.indices = td.indices.empty() ? nullptr : td.indices.data();
-        td.setup.primitives.element_count = td.indices.empty() ? td.verts->count : td.indices.size();
+        td.setup.primitives = primitive_stream(td.setup.primitives.primitive, td.indices, td.verts->count);
         setup_in_chunks(bins, td.setup, views.back(), o.chunk_triangles, stats);
     }
     const int tiles = bins.tiles_x() * bins.tiles_y();

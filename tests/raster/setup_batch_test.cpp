@@ -160,9 +160,7 @@ TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
 TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
     Mesh mesh = make_mesh(11, false);
     detail::DrawSetup draw;
-    draw.primitives.primitive = Primitive::Triangles;
-    draw.primitives.indices = mesh.indices.data();
-    draw.primitives.element_count = mesh.indices.size();
+    draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
     detail::ShadedVertices v = mesh.soup.view();
     test::WindowVertexArrays window;
     window.attach(v);
@@ -192,9 +190,7 @@ TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
     for (int variant = 0; variant < 4; ++variant) {
         Mesh mesh = make_mesh(21 + std::uint32_t(variant), variant == 2);
         detail::DrawSetup draw;
-        draw.primitives.primitive = Primitive::Triangles;
-        draw.primitives.indices = mesh.indices.data();
-        draw.primitives.element_count = mesh.indices.size();
+        draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
         draw.shade_model = variant == 1 ? ShadeModel::Flat : ShadeModel::Smooth;
         draw.two_sided = variant == 2;
         draw.affine = variant == 3;

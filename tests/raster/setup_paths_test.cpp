@@ -108,9 +108,7 @@ void check_paths(SimdLevel level, const Case& c, std::uint32_t seed) {
         }
     }
     detail::DrawSetup draw;
-    draw.primitives.primitive = Primitive::Triangles;
-    draw.primitives.indices = indices.data();
-    draw.primitives.element_count = indices.size();
+    draw.primitives = test::primitive_stream(Primitive::Triangles, indices, soup.count);
     draw.cull_face = c.cull;
     draw.front_face = c.front;
     draw.shade_model = c.shade;

@@ -77,6 +77,13 @@ struct WindowVertexArrays {
     }
 };
 
+// `primitive`s over `indices`, or over the vertices 0, 1, 2, ... of a draw of
+// `vertex_count` when there are none.
+inline detail::PrimitiveStream primitive_stream(Primitive primitive, const std::vector<std::uint32_t>& indices,
+                                                std::size_t vertex_count) {
+    return {primitive, indices.empty() ? nullptr : indices.data(), indices.empty() ? vertex_count : indices.size()};
+}
+
 // Sets up and bins one draw in chunks of `chunk_triangles` triangles, as the
 // frame processor hands them out (a FrameBins frame must have begun).
 inline void setup_in_chunks(detail::FrameBins& bins, const detail::DrawSetup& draw,
