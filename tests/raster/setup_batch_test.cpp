@@ -173,7 +173,7 @@ TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
         FrameStats stats;
         bins.setup_chunk(first, draw, v, 0, mesh.indices.size() / 3, stats);
         const detail::BinChunk& ch = *bins.impl().chunk_pool[first];
-        blocks[batched] = ch.blocks.size();
+        blocks[batched] = ch.block_count;
         records[batched] = ch.record_count;
     }
     EXPECT_GT(blocks[0], 500u);

@@ -44,10 +44,22 @@ void bin_record(const FrameBins::Impl& im, const TriangleRecord& r, std::uint32_
 
 // Appends a one-block record and its entry (one 8x8 block, so one tile:
 // blocks never straddle tiles).
-void push_block(const FrameBins::Impl& im, BinChunk& ch, const BlockRecord& b) {
+// Room for n more blocks at block_count.
+void reserve_blocks(BinChunk& ch, std::size_t n) {
+    if (ch.blocks.size() < ch.block_count + n) ch.blocks.resize(std::max(ch.blocks.size() * 2, ch.block_count + n));
+}
+
+// The entry of block `index` of the chunk.
+void bin_block(const FrameBins::Impl& im, BinChunk& ch, std::size_t index) {
+    const BlockRecord& b = ch.blocks[index];
     const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));
-    ch.unsorted.push_back((std::uint64_t(tile) << 32) | (kBlockRecordIndex | static_cast<std::uint32_t>(ch.blocks.size())));
-    ch.blocks.push_back(b);
+    ch.unsorted.push_back((std::uint64_t(tile) << 32) | (kBlockRecordIndex | static_cast<std::uint32_t>(index)));
+}
+
+void push_block(const FrameBins::Impl& im, BinChunk& ch, const BlockRecord& b) {
+    reserve_blocks(ch, 1);
+    ch.blocks[ch.block_count] = b;
+    bin_block(im, ch, ch.block_count++);
 }
 
 // Stable counting sort of the chunk's entries by tile (O(entries + tiles);
@@ -91,7 +103,7 @@ std::size_t FrameBins::add_chunks(std::size_t n) {
         BinChunk& ch = *im.chunk_pool[c];
         ch.draw = nullptr;
         ch.record_count = 0;
-        ch.blocks.clear();
+        ch.block_count = 0;
         ch.entries.clear();
     }
     return first;
@@ -129,22 +141,25 @@ void setup_one_primitive(const FrameBins::Impl& im, BinChunk& ch, const Primitiv
 // pixels, counts and order as setup_one_primitive for each.
 void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
                           const TriangleBatchParams& params, const SmallTriangleInputs& inputs, std::size_t t,
-                          int count, TriangleBatch& batch, BlockRecord* blocks, FrameStats& stats) {
+                          int count, TriangleBatch& batch, FrameStats& stats) {
     const PrimitiveStream& prims = ctx.draw->primitives;
     for (int i = 0; i < count; ++i) {
         const std::array<std::uint32_t, 3> idx = triangle_vertices(prims, t + std::size_t(i));
         for (int k = 0; k < 3; ++k) batch.v[k][i] = static_cast<std::int32_t>(idx[k]);
     }
     im.batch_kernels.classify(params, count, batch);
-    im.batch_kernels.small_blocks(inputs, count, batch, blocks);
-    const BlockRecord* next_block = blocks;
+    // The small triangles' blocks go in place; blocks of the per-triangle
+    // path come after them.
+    reserve_blocks(ch, 4 * std::size_t(count));
+    std::size_t next_block = ch.block_count;
+    ch.block_count += std::size_t(im.batch_kernels.small_blocks(inputs, count, batch, ch.blocks.data() + next_block));
     for (int i = 0; i < count; ++i) {
         switch (batch.kind[i]) {
             case kTriangleCulled: ++stats.triangles_culled; break;
             case kTriangleNoPixels: ++stats.triangles_drawn; break;
             case kTriangleSmall:
                 ++stats.triangles_drawn;
-                for (int k = 0; k < batch.blocks[i]; ++k) push_block(im, ch, *next_block++);
+                for (int k = 0; k < batch.blocks[i]; ++k) bin_block(im, ch, next_block++);
                 break;
             default: setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats); break;
         }
@@ -159,7 +174,7 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     BinChunk& ch = *im.chunk_pool[chunk];
     ch.draw = &draw;
     ch.record_count = 0;
-    ch.blocks.clear();
+    ch.block_count = 0;
     ch.unsorted.clear();
     const PrimitiveContext ctx = make_primitive_context(draw, verts, im.target.width, im.target.height);
     stats.triangles_in += tri_end - tri_begin;
@@ -190,10 +205,9 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
         inputs.affine = ctx.affine;
         inputs.clockwise_front = params.clockwise_front;
         TriangleBatch batch;
-        BlockRecord blocks[4 * kTriangleBatch];
         for (std::size_t t = tri_begin; t < tri_end; t += kTriangleBatch) {
             const int count = int(std::min<std::size_t>(kTriangleBatch, tri_end - t));
-            setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, blocks, stats);
+            setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, stats);
         }
     } else {
         for (std::size_t t = tri_begin; t < tri_end; ++t) setup_one_primitive(im, ch, ctx, t, nv, stats);
@@ -205,7 +219,7 @@ std::size_t FrameBins::chunk_bytes(std::size_t chunk) const {
     const BinChunk& ch = *impl_->chunk_pool[chunk];
     const std::size_t nv = ch.draw ? std::size_t(ch.draw->varyings.count) : 0;
     return ch.record_count * (sizeof(TriangleRecord) + nv * sizeof(AttributePlane)) +
-           ch.blocks.size() * sizeof(BlockRecord) + (ch.entries.size() + ch.unsorted.size()) * sizeof(std::uint64_t);
+           ch.block_count * sizeof(BlockRecord) + (ch.entries.size() + ch.unsorted.size()) * sizeof(std::uint64_t);
 }
 
 void FrameBins::Impl::finalize() {

@@ -28,8 +28,10 @@ struct BinChunk {
     std::vector<TriangleRecord> records;
     std::size_t record_count = 0;
     // One-block triangles in their compact form (entries name them with
-    // kBlockRecordIndex, raster_kernels.h).
+    // kBlockRecordIndex, raster_kernels.h): blocks[0, block_count), the
+    // vector's size a high-water mark like records' (batches write in place).
     std::vector<BlockRecord> blocks;
+    std::size_t block_count = 0;
     // Side array of the draw's varyings (shaded_vertices.h): the planes of
     // records[i] are varying_planes[i * n .. (i + 1) * n), n =
     // draw->varyings.count; grows like records, unused without varyings.
