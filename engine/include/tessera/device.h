@@ -79,8 +79,10 @@ struct DeviceOptions {
     /// of bins are alive (README "Memory"). A batch closes once its bins
     /// reach this size (it can exceed it by the misestimate of its last
     /// step, at least one chunk of 2048 triangles); images do not depend on
-    /// it. Smaller budgets cap memory, larger ones cost less per frame.
-    std::size_t bin_budget_bytes = std::size_t(32) << 20;
+    /// it. The default keeps a batch's bins near the caches: on the
+    /// vertex-bound scene 4 MiB batches are faster than 32 MiB ones
+    /// (README "Performance"); larger budgets mean fewer batches.
+    std::size_t bin_budget_bytes = std::size_t(4) << 20;
 };
 
 struct Draw {

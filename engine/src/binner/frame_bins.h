@@ -8,27 +8,29 @@
 // triangles in the order they were submitted whatever the thread count.
 //
 // Memory of a batch of N set-up triangles (records; a clipped triangle may
-// give several), B of them inside one 8x8 block, touching E (tile, triangle)
-// pairs in total, over R (chunk, tile) pairs and T tiles, all kept and
-// reused by later batches and frames:
+// give several), B of them small (a pixel box of at most 8x8 pixels, so in
+// 1 to 4 blocks: triangle_batch.h; or inside one block, on the per-triangle
+// path), in P (triangle, block) pieces, touching E (tile, record) pairs in
+// total, over R (chunk, tile) pairs and T tiles, all kept and reused by
+// later batches and frames:
 //   (N - B) * sizeof(TriangleRecord)  (288 bytes: 3 edges of 16, pixel box
 //                                16, plane origin 16, flags 8, block mask 8,
 //                                6 planes of 32)
-// + B * sizeof(BlockRecord)    (96 bytes: coverage mask 8, block 4, 4 unused,
+// + P * sizeof(BlockRecord)    (96 bytes: coverage mask 8, block 4, 4 unused,
 //                                depth bounds 8, 6 float planes of 12)
 // + N * V * 32 bytes           (draws with V varyings only: their planes, a
 //                                side array beside the records; such draws
-//                                keep TriangleRecords for one-block triangles)
+//                                keep TriangleRecords for small triangles)
 // + E * 16 bytes               (one uint64 bin entry: tile << 32 | record,
 //                                and its copy in binning order)
 // + R * 12 bytes + T * 8 bytes (the per-tile index built by finish_binning)
-// A one-block triangle (most of a dense mesh's) takes 112 bytes, a bigger
-// one 304 bytes per tile it touches and more; one that covers no pixel
-// center gets no record. Both record kinds give the same pixels: a
-// BlockRecord holds exactly the values the kernels would compute from the
-// TriangleRecord (make_block_record). chunk_bytes() counts all but the
-// per-tile index; the frontend closes a batch when the sum reaches
-// DeviceOptions::bin_budget_bytes and keeps two FrameBins (double
+// A small triangle (most of a dense mesh's) takes 112 bytes per block it
+// covers, a bigger one 304 bytes per tile it touches and more; one that
+// covers no pixel center gets no record. Both record kinds give the same
+// pixels: a BlockRecord holds exactly the values the kernels would compute
+// from the TriangleRecord for its block (make_block_record). chunk_bytes()
+// counts all but the per-tile index; the frontend closes a batch when the
+// sum reaches DeviceOptions::bin_budget_bytes and keeps two FrameBins (double
 // buffering), so a frame of any size holds at most two batches of bins.
 // Each chunk's vectors keep their high-water capacity (up to twice what they
 // hold, as vectors grow).

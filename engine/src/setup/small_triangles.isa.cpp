@@ -48,6 +48,7 @@ inline VD broadcast(double x) { return VD{} + x; }
 inline VD lt_select(VD a, VD b, VD x, VD y) { return a < b ? x : y; }
 inline VD abs(VD a) { return __builtin_fabs(a); }
 inline VD through_float(VD a) { return double(float(a)); }
+inline void store_float(float* p, VD a) { *p = float(a); }
 #else
 using Bits = DoubleLanes<D>::bits;
 inline VD lt_select(VD a, VD b, VD x, VD y) {
@@ -57,6 +58,10 @@ inline VD lt_select(VD a, VD b, VD x, VD y) {
 inline VD abs(VD a) { return (VD)((Bits)a & (Bits{} + 0x7fffffffffffffffll)); }
 inline VD through_float(VD a) {
     return __builtin_convertvector(__builtin_convertvector(a, DoubleLanes<D>::narrow), VD);
+}
+inline void store_float(float* p, VD a) {
+    const DoubleLanes<D>::narrow f = __builtin_convertvector(a, DoubleLanes<D>::narrow);
+    __builtin_memcpy(p, &f, sizeof f);
 }
 #endif
 inline VD std_min(VD a, VD b) { return lt_select(b, a, b, a); }
@@ -80,10 +85,11 @@ struct Inputs {
     alignas(64) double area2[K];
     alignas(64) double corner_x[kCorners][K], corner_y[kCorners][K];  // double(bx) - origin_x, ...
 };
+// The BlockRecord fields, as floats (rounded to nearest as float(double)).
 struct Outputs {
-    alignas(64) double v0[kPlanes][K], ddx[kPlanes][K], ddy[kPlanes][K];
-    alignas(64) double at[kCorners][kPlanes][K];  // plane values at each corner's block
-    alignas(64) double z_lo[kCorners][K], z_hi[kCorners][K];
+    alignas(64) float fdx[kPlanes][K], fdy[kPlanes][K];
+    alignas(64) float at[kCorners][kPlanes][K];  // plane values at each corner's block
+    alignas(64) float z_lo[kCorners][K], z_hi[kCorners][K];
 };
 
 // set_triangle_planes and make_block_record for slots [j, j + D).
@@ -92,16 +98,17 @@ void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
     const VD dx1 = load(in.px[1] + j) - px0, dy1 = load(in.py[1] + j) - py0;
     const VD dx2 = load(in.px[2] + j) - px0, dy2 = load(in.py[2] + j) - py0;
     const VD inv_area2 = broadcast(double(kSubpixelOne) * double(kSubpixelOne)) / load(in.area2 + j);
+    VD v0[kPlanes], ddx[kPlanes], ddy[kPlanes];
     const auto plane = [&](int k, VD a0, VD a1, VD a2) {  // make_plane
         const VD da1 = a1 - a0, da2 = a2 - a0;
-        store(out.v0[k] + j, a0);
-        store(out.ddx[k] + j, (da1 * dy2 - da2 * dy1) * inv_area2);
-        store(out.ddy[k] + j, (da2 * dx1 - da1 * dx2) * inv_area2);
+        v0[k] = a0;
+        ddx[k] = (da1 * dy2 - da2 * dy1) * inv_area2;
+        ddy[k] = (da2 * dx1 - da1 * dx2) * inv_area2;
     };
     const auto constant = [&](int k, VD a) {
-        store(out.v0[k] + j, a);
-        store(out.ddx[k] + j, broadcast(0.0));
-        store(out.ddy[k] + j, broadcast(0.0));
+        v0[k] = a;
+        ddx[k] = broadcast(0.0);
+        ddy[k] = broadcast(0.0);
     };
     plane(BlockPlanes::kZ, load(in.val[0][0] + j), load(in.val[0][1] + j), load(in.val[0][2] + j));
     if (!smooth) {
@@ -119,18 +126,21 @@ void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
             plane(BlockPlanes::kColor + c, load(v[0] + j) * q0, load(v[1] + j) * q1, load(v[2] + j) * q2);
         }
     }
+    for (int k = 0; k < kPlanes; ++k) {
+        store_float(out.fdx[k] + j, ddx[k]);
+        store_float(out.fdy[k] + j, ddy[k]);
+    }
     // The blocks: plane_value at each corner, and block_depth_bounds.
+    const VD span = broadcast(double(kBlockSize - 1)), zero = broadcast(0.0);
+    const VD sx = ddx[BlockPlanes::kZ] * span, sy = ddy[BlockPlanes::kZ] * span;
     for (int b = 0; b < kCorners; ++b) {
         const VD ox = load(in.corner_x[b] + j), oy = load(in.corner_y[b] + j);
-        for (int k = 0; k < kPlanes; ++k)
-            store(out.at[b][k] + j, load(out.v0[k] + j) + load(out.ddx[k] + j) * ox + load(out.ddy[k] + j) * oy);
-        const VD at = load(out.at[b][BlockPlanes::kZ] + j);
+        for (int k = 0; k < kPlanes; ++k) store_float(out.at[b][k] + j, v0[k] + ddx[k] * ox + ddy[k] * oy);
+        const VD at = v0[BlockPlanes::kZ] + ddx[BlockPlanes::kZ] * ox + ddy[BlockPlanes::kZ] * oy;
         const VD step = abs(through_float(at) - at);
-        const VD span = broadcast(double(kBlockSize - 1)), zero = broadcast(0.0);
-        const VD sx = load(out.ddx[BlockPlanes::kZ] + j) * span, sy = load(out.ddy[BlockPlanes::kZ] + j) * span;
         const VD margin = broadcast(1e-6) * (abs(at) + abs(sx) + abs(sy)) + broadcast(1e-30);
-        store(out.z_lo[b] + j, std_clamp01(at + std_min(sx, zero) + std_min(sy, zero) - margin - step));
-        store(out.z_hi[b] + j, std_clamp01(at + std_max(sx, zero) + std_max(sy, zero) + margin + step));
+        store_float(out.z_lo[b] + j, std_clamp01(at + std_min(sx, zero) + std_min(sy, zero) - margin - step));
+        store_float(out.z_hi[b] + j, std_clamp01(at + std_max(sx, zero) + std_max(sy, zero) + margin + step));
     }
 }
 
@@ -214,12 +224,12 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
             r.by = static_cast<std::int16_t>(corner_by[c][j]);
             r.reserved = 0;
             for (int k = 0; k < kPlanes; ++k) {
-                r.planes.v[k] = float(o.at[c][k][j]);
-                r.planes.dx[k] = float(o.ddx[k][j]);
-                r.planes.dy[k] = float(o.ddy[k][j]);
+                r.planes.v[k] = o.at[c][k][j];
+                r.planes.dx[k] = o.fdx[k][j];
+                r.planes.dy[k] = o.fdy[k][j];
             }
-            r.z_lo = float(o.z_lo[c][j]);
-            r.z_hi = float(o.z_hi[c][j]);
+            r.z_lo = o.z_lo[c][j];
+            r.z_hi = o.z_hi[c][j];
         }
         b.blocks[slot[j]] = static_cast<std::uint8_t>(made);
     }
