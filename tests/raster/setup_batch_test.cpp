@@ -200,22 +200,8 @@ TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
         detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
         const detail::PrimitiveContext ctx = detail::make_primitive_context(draw, v, kW, kH);
 
-        detail::TriangleBatchParams params;
-        params.outcode = v.outcode;
-        params.window_x = v.window_x;
-        params.window_y = v.window_y;
-        params.x1 = kW;
-        params.y1 = kH;
-        detail::SmallTriangleInputs in;
-        in.window_x = v.window_x;
-        in.window_y = v.window_y;
-        in.window_z = v.window_z;
-        in.clip_w = v.clip[3];
-        in.front = v.front;
-        in.back = v.back;
-        in.two_sided = ctx.two_sided;
-        in.smooth = ctx.smooth;
-        in.affine = ctx.affine;
+        const detail::TriangleBatchParams params = detail::make_batch_params(ctx);
+        const detail::SmallTriangleInputs in = detail::make_small_triangle_inputs(ctx);
         const std::size_t triangles = mesh.indices.size() / 3;
         std::size_t compared = 0;
         for (SimdLevel level : test::supported_levels()) {

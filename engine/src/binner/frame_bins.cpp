@@ -182,28 +182,8 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     // Batches need the per-vertex outcodes and window positions, and
     // BlockRecords (no varyings).
     if (im.target.triangle_batches && nv == 0 && verts.outcode && is_triangle_primitive(draw.primitives.primitive)) {
-        TriangleBatchParams params;
-        params.outcode = verts.outcode;
-        params.window_x = verts.window_x;
-        params.window_y = verts.window_y;
-        params.x0 = ctx.viewport.x0;
-        params.y0 = ctx.viewport.y0;
-        params.x1 = ctx.viewport.x1;
-        params.y1 = ctx.viewport.y1;
-        params.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
-        params.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
-        params.clockwise_front = draw.front_face == FrontFace::CW;
-        SmallTriangleInputs inputs;
-        inputs.window_x = verts.window_x;
-        inputs.window_y = verts.window_y;
-        inputs.window_z = verts.window_z;
-        inputs.clip_w = verts.clip[3];
-        inputs.front = verts.front;
-        inputs.back = verts.back;
-        inputs.two_sided = ctx.two_sided;
-        inputs.smooth = ctx.smooth;
-        inputs.affine = ctx.affine;
-        inputs.clockwise_front = params.clockwise_front;
+        const TriangleBatchParams params = make_batch_params(ctx);
+        const SmallTriangleInputs inputs = make_small_triangle_inputs(ctx);
         TriangleBatch batch;
         for (std::size_t t = tri_begin; t < tri_end; t += kTriangleBatch) {
             const int count = int(std::min<std::size_t>(kTriangleBatch, tri_end - t));

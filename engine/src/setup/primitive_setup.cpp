@@ -102,6 +102,38 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
 
 }  // namespace
 
+TriangleBatchParams make_batch_params(const PrimitiveContext& ctx) {
+    const DrawSetup& draw = *ctx.draw;
+    TriangleBatchParams p;
+    p.outcode = ctx.verts->outcode;
+    p.window_x = ctx.verts->window_x;
+    p.window_y = ctx.verts->window_y;
+    p.x0 = ctx.viewport.x0;
+    p.y0 = ctx.viewport.y0;
+    p.x1 = ctx.viewport.x1;
+    p.y1 = ctx.viewport.y1;
+    p.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
+    p.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
+    p.clockwise_front = draw.front_face == FrontFace::CW;
+    return p;
+}
+
+SmallTriangleInputs make_small_triangle_inputs(const PrimitiveContext& ctx) {
+    const ShadedVertices& v = *ctx.verts;
+    SmallTriangleInputs in;
+    in.window_x = v.window_x;
+    in.window_y = v.window_y;
+    in.window_z = v.window_z;
+    in.clip_w = v.clip[3];
+    in.front = v.front;
+    in.back = v.back;
+    in.two_sided = ctx.two_sided;
+    in.smooth = ctx.smooth;
+    in.affine = ctx.affine;
+    in.clockwise_front = ctx.draw->front_face == FrontFace::CW;
+    return in;
+}
+
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings) {
     const DrawSetup& draw = *ctx.draw;

@@ -8,6 +8,7 @@
 #include "setup/clip.h"
 #include "setup/draw_setup.h"
 #include "setup/raster_limits.h"
+#include "setup/triangle_batch.h"
 #include "setup/triangle_record.h"
 #include "setup/triangle_setup.h"
 #include "vertex/shaded_vertices.h"
@@ -46,5 +47,11 @@ inline constexpr int kMaxTrianglesPerPrimitive = kMaxClipVertices - 2;
 // survives culling, even when it covers no pixel center (then no record).
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings = nullptr);
+
+// The batch kernels' view of a draw (triangle_batch.h): what classification
+// reads (the context's verts need outcodes and window positions) and what
+// the small triangles' planes read.
+TriangleBatchParams make_batch_params(const PrimitiveContext& ctx);
+SmallTriangleInputs make_small_triangle_inputs(const PrimitiveContext& ctx);
 
 }  // namespace tessera::detail
