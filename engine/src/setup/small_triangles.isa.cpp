@@ -39,7 +39,6 @@ inline VD load(const double* p) {
     __builtin_memcpy(&v, p, sizeof v);
     return v;
 }
-inline void store(double* p, VD v) { __builtin_memcpy(p, &v, sizeof v); }
 inline VD broadcast(double x) { return VD{} + x; }
 
 // std::min / std::max semantics ((b < a) ? b : a, (a < b) ? b : a) and
