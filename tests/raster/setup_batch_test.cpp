@@ -183,6 +183,55 @@ TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
     EXPECT_GT(records[1], 100u);
 }
 
+// A run of triangles bigger than 8x8 pixels makes the batches hand the
+// next ones straight to the per-triangle path; small triangles after it are
+// classified in lanes again. Either way the same pixels and counts.
+TEST(SetupBatch, BigTrianglesSkipTheLanesAndSmallOnesBringThemBack) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    Mesh mesh;
+    for (int part = 0; part < 3; ++part)  // big, small, big
+        for (int t = 0; t < 1500; ++t) {
+            const float size = part == 1 ? 0.5f + 4.0f * u(rng) : 20.0f + 20.0f * u(rng);
+            const float cx = kW * u(rng), cy = kH * u(rng);
+            for (int i = 0; i < 3; ++i)
+                mesh.indices.push_back(mesh.soup.add_window(cx + size * (u(rng) - 0.5f), cy + size * (u(rng) - 0.5f),
+                                                            u(rng), 1.0f + u(rng), kW, kH,
+                                                            glm::vec4(u(rng), u(rng), u(rng), 0.7f)));
+        }
+    const Case c;
+    Framebuffer expected(kW, kH);
+    const FrameStats want = render(mesh, c, SimdLevel::Scalar, false, 100000, expected);
+    for (SimdLevel level : test::supported_levels()) {
+        SCOPED_TRACE("level " + std::to_string(int(level)));
+        Framebuffer got(kW, kH);
+        const FrameStats s = render(mesh, c, level, true, 100000, got);
+        EXPECT_EQ(s.triangles_drawn, want.triangles_drawn);
+        EXPECT_EQ(s.triangles_culled, want.triangles_culled);
+        EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
+        EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
+    }
+    // The small middle part was classified in lanes: its straddling
+    // triangles became several BlockRecords, which the per-triangle path
+    // keeps as TriangleRecords.
+    detail::DrawSetup draw;
+    draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
+    detail::ShadedVertices v = mesh.soup.view();
+    test::WindowVertexArrays window;
+    window.attach(v);
+    detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
+    std::size_t blocks[2];
+    for (int batched = 0; batched < 2; ++batched) {
+        detail::FrameBins bins;
+        bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched == 1});
+        const std::size_t first = bins.add_chunks(1);
+        FrameStats stats;
+        bins.setup_chunk(first, draw, v, 0, mesh.indices.size() / 3, stats);
+        blocks[batched] = bins.impl().chunk_pool[first]->block_count;
+    }
+    EXPECT_GT(blocks[1], blocks[0] + 50);
+}
+
 // The lanes' BlockRecords are bit for bit those of the per-triangle record
 // (setup_primitive) cut into its blocks (make_block_record), at every level,
 // smooth and flat, two-sided, affine.

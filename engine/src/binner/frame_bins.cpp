@@ -139,9 +139,11 @@ void setup_one_primitive(const FrameBins::Impl& im, BinChunk& ch, const Primitiv
 // Triangles [t, t + count) of a draw without varyings, classified in SIMD
 // lanes first (triangle_batch.h), small ones set up in lanes too: the same
 // pixels, counts and order as setup_one_primitive for each.
-void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
-                          const TriangleBatchParams& params, const SmallTriangleInputs& inputs, std::size_t t,
-                          int count, TriangleBatch& batch, FrameStats& stats) {
+// Returns how many of them the lanes decided (the others took
+// setup_one_primitive).
+int setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
+                         const TriangleBatchParams& params, const SmallTriangleInputs& inputs, std::size_t t,
+                         int count, TriangleBatch& batch, FrameStats& stats) {
     const PrimitiveStream& prims = ctx.draw->primitives;
     for (int i = 0; i < count; ++i) {
         const std::array<std::uint32_t, 3> idx = triangle_vertices(prims, t + std::size_t(i));
@@ -153,6 +155,7 @@ void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const Primiti
     reserve_blocks(ch, 4 * std::size_t(count));
     std::size_t next_block = ch.block_count;
     ch.block_count += std::size_t(im.batch_kernels.small_blocks(inputs, count, batch, ch.blocks.data() + next_block));
+    int decided = count;
     for (int i = 0; i < count; ++i) {
         switch (batch.kind[i]) {
             case kTriangleCulled: ++stats.triangles_culled; break;
@@ -161,9 +164,13 @@ void setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const Primiti
                 ++stats.triangles_drawn;
                 for (int k = 0; k < batch.blocks[i]; ++k) bin_block(im, ch, next_block++);
                 break;
-            default: setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats); break;
+            default:
+                setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats);
+                --decided;
+                break;
         }
     }
+    return decided;
 }
 
 }  // namespace
@@ -185,9 +192,20 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
         const TriangleBatchParams params = make_batch_params(ctx);
         const SmallTriangleInputs inputs = make_small_triangle_inputs(ctx);
         TriangleBatch batch;
+        // Where the lanes decide almost nothing (triangles bigger than 8x8
+        // pixels, or clipped), classifying is wasted: the next kSkip
+        // batches' worth go straight to setup_one_primitive (the same
+        // records either way), then the lanes try again.
+        constexpr int kSkip = 7;
+        int skip = 0;
         for (std::size_t t = tri_begin; t < tri_end; t += kTriangleBatch) {
             const int count = int(std::min<std::size_t>(kTriangleBatch, tri_end - t));
-            setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, stats);
+            if (skip > 0) {
+                --skip;
+                for (int i = 0; i < count; ++i) setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats);
+                continue;
+            }
+            if (8 * setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, stats) < count) skip = kSkip;
         }
     } else {
         for (std::size_t t = tri_begin; t < tri_end; ++t) setup_one_primitive(im, ch, ctx, t, nv, stats);
