@@ -48,6 +48,8 @@ inline VD lt_select(VD a, VD b, VD x, VD y) { return a < b ? x : y; }
 inline VD abs(VD a) { return __builtin_fabs(a); }
 inline VD through_float(VD a) { return double(float(a)); }
 inline void store_float(float* p, VD a) { *p = float(a); }
+inline VD load_int(const std::int32_t* p) { return double(*p); }
+inline VD load_float(const float* p) { return double(*p); }
 #else
 using Bits = DoubleLanes<D>::bits;
 inline VD lt_select(VD a, VD b, VD x, VD y) {
@@ -62,6 +64,18 @@ inline void store_float(float* p, VD a) {
     const DoubleLanes<D>::narrow f = __builtin_convertvector(a, DoubleLanes<D>::narrow);
     __builtin_memcpy(p, &f, sizeof f);
 }
+// Lanes from int32 / float arrays, converted exactly to double.
+inline VD load_int(const std::int32_t* p) {
+    typedef std::int32_t ints __attribute__((vector_size(4 * D)));
+    ints v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return __builtin_convertvector(v, VD);
+}
+inline VD load_float(const float* p) {
+    DoubleLanes<D>::narrow v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return __builtin_convertvector(v, VD);
+}
 #endif
 inline VD std_min(VD a, VD b) { return lt_select(b, a, b, a); }
 inline VD std_max(VD a, VD b) { return lt_select(a, b, b, a); }
@@ -74,15 +88,15 @@ constexpr int K = kTriangleBatch;
 constexpr int kPlanes = BlockPlanes::kCount;  // z, q, 4 colors
 constexpr int kCorners = 4;                   // the blocks a small box may overlap
 
-// The small triangles of a batch, counterclockwise, in double lanes' input
-// form (slot j = the j-th small triangle).
+// The small triangles of a batch, counterclockwise (slot j = the j-th small
+// triangle), as stored: the lanes convert to double.
 struct Inputs {
-    alignas(64) double px[3][K], py[3][K];  // pixel units (snapped / 256)
-    alignas(64) double val[kPlanes][3][K];  // z, q (filled below), colors * q
-    alignas(64) double w[3][K];
-    alignas(64) double flat[4][K];  // the provoking vertex's color
+    alignas(64) std::int32_t x[3][K], y[3][K];  // snapped window positions
+    alignas(64) float val[kPlanes][3][K];       // z, (q: unused), colors, as ShadedVertices has them
+    alignas(64) float w[3][K];
+    alignas(64) float flat[4][K];  // the provoking vertex's color
     alignas(64) double area2[K];
-    alignas(64) double corner_x[kCorners][K], corner_y[kCorners][K];  // double(bx) - origin_x, ...
+    alignas(64) std::int32_t corner_x[kCorners][K], corner_y[kCorners][K];  // each block's first pixel
 };
 // The BlockRecord fields, as floats (rounded to nearest as float(double)).
 struct Outputs {
@@ -93,9 +107,11 @@ struct Outputs {
 
 // set_triangle_planes and make_block_record for slots [j, j + D).
 void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
-    const VD px0 = load(in.px[0] + j), py0 = load(in.py[0] + j);
-    const VD dx1 = load(in.px[1] + j) - px0, dy1 = load(in.py[1] + j) - py0;
-    const VD dx2 = load(in.px[2] + j) - px0, dy2 = load(in.py[2] + j) - py0;
+    // double(snapped) / 256, as set_triangle_planes.
+    const auto pixels = [&](const std::int32_t* p) { return load_int(p + j) / double(kSubpixelOne); };
+    const VD px0 = pixels(in.x[0]), py0 = pixels(in.y[0]);
+    const VD dx1 = pixels(in.x[1]) - px0, dy1 = pixels(in.y[1]) - py0;
+    const VD dx2 = pixels(in.x[2]) - px0, dy2 = pixels(in.y[2]) - py0;
     const VD inv_area2 = broadcast(double(kSubpixelOne) * double(kSubpixelOne)) / load(in.area2 + j);
     VD v0[kPlanes], ddx[kPlanes], ddy[kPlanes];
     const auto plane = [&](int k, VD a0, VD a1, VD a2) {  // make_plane
@@ -109,20 +125,21 @@ void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
         ddx[k] = broadcast(0.0);
         ddy[k] = broadcast(0.0);
     };
-    plane(BlockPlanes::kZ, load(in.val[0][0] + j), load(in.val[0][1] + j), load(in.val[0][2] + j));
+    plane(BlockPlanes::kZ, load_float(in.val[0][0] + j), load_float(in.val[0][1] + j), load_float(in.val[0][2] + j));
     if (!smooth) {
         constant(BlockPlanes::kQ, broadcast(1.0));
-        for (int c = 0; c < 4; ++c) constant(BlockPlanes::kColor + c, load(in.flat[c] + j));
+        for (int c = 0; c < 4; ++c) constant(BlockPlanes::kColor + c, load_float(in.flat[c] + j));
     } else {
-        const VD w0 = load(in.w[0] + j), w1 = load(in.w[1] + j), w2 = load(in.w[2] + j);
+        const VD w0 = load_float(in.w[0] + j), w1 = load_float(in.w[1] + j), w2 = load_float(in.w[2] + j);
         VD w_min = w0;  // std::min({w0, w1, w2}): the first smallest
         w_min = lt_select(w1, w_min, w1, w_min);
         w_min = lt_select(w2, w_min, w2, w_min);
         const VD q0 = w_min / w0, q1 = w_min / w1, q2 = w_min / w2;
         plane(BlockPlanes::kQ, q0, q1, q2);
         for (int c = 0; c < 4; ++c) {
-            const double (*v)[K] = in.val[BlockPlanes::kColor + c];
-            plane(BlockPlanes::kColor + c, load(v[0] + j) * q0, load(v[1] + j) * q1, load(v[2] + j) * q2);
+            const float (*v)[K] = in.val[BlockPlanes::kColor + c];
+            plane(BlockPlanes::kColor + c, load_float(v[0] + j) * q0, load_float(v[1] + j) * q1,
+                  load_float(v[2] + j) * q2);
         }
     }
     for (int k = 0; k < kPlanes; ++k) {
@@ -133,7 +150,7 @@ void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
     const VD span = broadcast(double(kBlockSize - 1)), zero = broadcast(0.0);
     const VD sx = ddx[BlockPlanes::kZ] * span, sy = ddy[BlockPlanes::kZ] * span;
     for (int b = 0; b < kCorners; ++b) {
-        const VD ox = load(in.corner_x[b] + j), oy = load(in.corner_y[b] + j);
+        const VD ox = load_int(in.corner_x[b] + j) - px0, oy = load_int(in.corner_y[b] + j) - py0;
         for (int k = 0; k < kPlanes; ++k) store_float(out.at[b][k] + j, v0[k] + ddx[k] * ox + ddy[k] * oy);
         const VD at = v0[BlockPlanes::kZ] + ddx[BlockPlanes::kZ] * ox + ddy[BlockPlanes::kZ] * oy;
         const VD step = abs(through_float(at) - at);
@@ -151,7 +168,6 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
     Outputs o;
     int slot[K];
     std::uint64_t corner_mask[kCorners][K];
-    std::int32_t corner_bx[kCorners][K], corner_by[kCorners][K];
     int m = 0;
     for (int i = 0; i < count; ++i) {
         b.blocks[i] = 0;
@@ -164,14 +180,15 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
         // Counterclockwise, as setup_triangle makes it: swap vertices 1 and 2.
         const std::int32_t v[3] = {b.v[0][i], area2 < 0 ? b.v[2][i] : b.v[1][i], area2 < 0 ? b.v[1][i] : b.v[2][i]};
         for (int k = 0; k < 3; ++k) {
-            s.px[k][j] = double(in.window_x[v[k]]) / kSubpixelOne;
-            s.py[k][j] = double(in.window_y[v[k]]) / kSubpixelOne;
+            s.x[k][j] = in.window_x[v[k]];
+            s.y[k][j] = in.window_y[v[k]];
             s.val[BlockPlanes::kZ][k][j] = in.window_z[v[k]];
             if (!in.smooth) continue;  // flat: constant colors, q = 1
-            s.w[k][j] = in.affine ? 1.0 : double(in.clip_w[v[k]]);
+            s.w[k][j] = in.affine ? 1.0f : in.clip_w[v[k]];
             for (int c = 0; c < 4; ++c) s.val[BlockPlanes::kColor + c][k][j] = side[c][v[k]];
         }
-        for (int c = 0; c < 4; ++c) s.flat[c][j] = side[c][b.v[2][i]];  // the provoking vertex
+        if (!in.smooth)
+            for (int c = 0; c < 4; ++c) s.flat[c][j] = side[c][b.v[2][i]];  // the provoking vertex
         s.area2[j] = double(area2 < 0 ? -area2 : area2);
 
         // The box's 8x8 window at (x0, y0) over the up to 2 x 2 aligned
@@ -187,11 +204,8 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
             corner_mask[2 * h][j] = halves[h] << (8 * sy);
             corner_mask[2 * h + 1][j] = sy ? halves[h] >> (8 * (8 - sy)) : 0;
             for (int t = 0; t < 2; ++t) {
-                const int c = 2 * h + t;
-                corner_bx[c][j] = x0 - sx + 8 * h;
-                corner_by[c][j] = y0 - sy + 8 * t;
-                s.corner_x[c][j] = double(corner_bx[c][j]) - s.px[0][j];
-                s.corner_y[c][j] = double(corner_by[c][j]) - s.py[0][j];
+                s.corner_x[2 * h + t][j] = x0 - sx + 8 * h;
+                s.corner_y[2 * h + t][j] = y0 - sy + 8 * t;
             }
         }
     }
@@ -199,13 +213,14 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
     const int padded = (m + D - 1) / D * D;
     for (int j = m; j < padded; ++j) {
         for (int k = 0; k < 3; ++k) {
-            s.px[k][j] = s.px[k][0], s.py[k][j] = s.py[k][0];
+            s.x[k][j] = s.x[k][0], s.y[k][j] = s.y[k][0];
             s.val[BlockPlanes::kZ][k][j] = s.val[BlockPlanes::kZ][k][0];
             if (!in.smooth) continue;
             s.w[k][j] = s.w[k][0];
             for (int c = 0; c < 4; ++c) s.val[BlockPlanes::kColor + c][k][j] = s.val[BlockPlanes::kColor + c][k][0];
         }
-        for (int c = 0; c < 4; ++c) s.flat[c][j] = s.flat[c][0];
+        if (!in.smooth)
+            for (int c = 0; c < 4; ++c) s.flat[c][j] = s.flat[c][0];
         s.area2[j] = s.area2[0];
         for (int c = 0; c < kCorners; ++c) s.corner_x[c][j] = s.corner_x[c][0], s.corner_y[c][j] = s.corner_y[c][0];
     }
@@ -219,8 +234,8 @@ int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatc
             BlockRecord& r = out[n++];
             ++made;
             r.mask = corner_mask[c][j];
-            r.bx = static_cast<std::int16_t>(corner_bx[c][j]);
-            r.by = static_cast<std::int16_t>(corner_by[c][j]);
+            r.bx = static_cast<std::int16_t>(s.corner_x[c][j]);
+            r.by = static_cast<std::int16_t>(s.corner_y[c][j]);
             r.reserved = 0;
             for (int k = 0; k < kPlanes; ++k) {
                 r.planes.v[k] = o.at[c][k][j];
