@@ -42,20 +42,20 @@ void bin_record(const FrameBins::Impl& im, const TriangleRecord& r, std::uint32_
     }
 }
 
-// Appends a one-block record and its entry (one 8x8 block, so one tile:
-// blocks never straddle tiles).
 // Room for n more blocks at block_count.
 void reserve_blocks(BinChunk& ch, std::size_t n) {
     if (ch.blocks.size() < ch.block_count + n) ch.blocks.resize(std::max(ch.blocks.size() * 2, ch.block_count + n));
 }
 
-// The entry of block `index` of the chunk.
+// The entry of block `index` of the chunk (one 8x8 block, so one tile:
+// blocks never straddle tiles).
 void bin_block(const FrameBins::Impl& im, BinChunk& ch, std::size_t index) {
     const BlockRecord& b = ch.blocks[index];
     const auto tile = std::uint32_t((b.by >> im.tile_shift) * im.tiles_x + (b.bx >> im.tile_shift));
     ch.unsorted.push_back((std::uint64_t(tile) << 32) | (kBlockRecordIndex | static_cast<std::uint32_t>(index)));
 }
 
+// Appends a block record and its entry.
 void push_block(const FrameBins::Impl& im, BinChunk& ch, const BlockRecord& b) {
     reserve_blocks(ch, 1);
     ch.blocks[ch.block_count] = b;
@@ -142,14 +142,14 @@ void setup_one_primitive(const FrameBins::Impl& im, BinChunk& ch, const Primitiv
 // Returns how many of them the lanes decided (the others took
 // setup_one_primitive).
 int setup_triangle_batch(const FrameBins::Impl& im, BinChunk& ch, const PrimitiveContext& ctx,
-                         const TriangleBatchParams& params, const SmallTriangleInputs& inputs, std::size_t t,
-                         int count, TriangleBatch& batch, FrameStats& stats) {
+                         const TriangleBatchInputs& inputs, std::size_t t, int count, TriangleBatch& batch,
+                         FrameStats& stats) {
     const PrimitiveStream& prims = ctx.draw->primitives;
     for (int i = 0; i < count; ++i) {
         const std::array<std::uint32_t, 3> idx = triangle_vertices(prims, t + std::size_t(i));
         for (int k = 0; k < 3; ++k) batch.v[k][i] = static_cast<std::int32_t>(idx[k]);
     }
-    im.batch_kernels.classify(params, count, batch);
+    im.batch_kernels.classify(inputs, count, batch);
     // The small triangles' blocks go in place; blocks of the per-triangle
     // path come after them.
     reserve_blocks(ch, 4 * std::size_t(count));
@@ -189,8 +189,7 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     // Batches need the per-vertex outcodes and window positions, and
     // BlockRecords (no varyings).
     if (im.target.triangle_batches && nv == 0 && verts.outcode && is_triangle_primitive(draw.primitives.primitive)) {
-        const TriangleBatchParams params = make_batch_params(ctx);
-        const SmallTriangleInputs inputs = make_small_triangle_inputs(ctx);
+        const TriangleBatchInputs inputs = make_batch_inputs(ctx);
         TriangleBatch batch;
         // Where the lanes decide almost nothing (triangles bigger than 8x8
         // pixels, or clipped), classifying is wasted: the next kSkip
@@ -205,7 +204,7 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
                 for (int i = 0; i < count; ++i) setup_one_primitive(im, ch, ctx, t + std::size_t(i), 0, stats);
                 continue;
             }
-            if (8 * setup_triangle_batch(im, ch, ctx, params, inputs, t, count, batch, stats) < count) skip = kSkip;
+            if (8 * setup_triangle_batch(im, ch, ctx, inputs, t, count, batch, stats) < count) skip = kSkip;
         }
     } else {
         for (std::size_t t = tri_begin; t < tri_end; ++t) setup_one_primitive(im, ch, ctx, t, nv, stats);

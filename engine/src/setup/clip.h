@@ -41,6 +41,9 @@ enum ClipPlaneBit : std::uint32_t {
 inline constexpr std::uint32_t kFrustumXYMask =
     (1u << kClipLeft) | (1u << kClipRight) | (1u << kClipBottom) | (1u << kClipTop);
 static_assert(kClipTop < 32);
+// Outcode bits that need a real clip when crossed: all but the frustum x/y
+// planes (inside the guard band the rasterizer scissors to the viewport).
+inline constexpr std::uint32_t kRealClipMask = ~kFrustumXYMask;
 
 // A vertex during clipping: every attribute that is interpolated linearly in
 // clip space when an edge is cut. Varying slot s (shaded_vertices.h) is

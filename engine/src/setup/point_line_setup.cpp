@@ -13,9 +13,6 @@ namespace {
 constexpr std::int64_t kS = kSubpixelOne;       // one pixel in snapped units
 constexpr std::int64_t kHalf = kSubpixelOne / 2;  // half a pixel
 
-// Planes that need a real clip when crossed: all but the frustum x/y planes
-// (inside the guard band the rasterizer scissors to the viewport).
-constexpr std::uint32_t kRealClipMask = ~kFrustumXYMask;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {  // b > 0
     const std::int64_t q = a / b;

@@ -11,10 +11,6 @@ namespace tessera::detail {
 
 namespace {
 
-// Planes that need a real clip when crossed (clip.h): all but the frustum x/y
-// planes, which the guard band makes unnecessary.
-constexpr std::uint32_t kRealClipMask = ~kFrustumXYMask;
-
 bool is_finite4(const float* v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
 }
@@ -50,35 +46,19 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
 
 namespace {
 
-// The window vertices and colors of a triangle with no real clip plane
-// crossed, from the vertices' precomputed window positions
-// (window_vertices.h). Flat shading takes the provoking (last) vertex:
-// only rgba[2] is filled then.
-void gather_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, bool front,
-                      WindowVertex tri[3], float rgba[3][4]) {
-    const ShadedVertices& sv = *ctx.verts;
-    for (int i = 0; i < 3; ++i) {
-        const std::size_t k = idx[i];
-        // Affine interpolation weighs every vertex 1 (as on the clip path below).
-        tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], ctx.affine ? 1.0f : sv.clip[3][k]};
-    }
-    float* const* side = ctx.two_sided && !front ? sv.back : sv.front;
-    if (ctx.smooth) {
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 4; ++j) rgba[i][j] = side[j][idx[i]];
-    } else {
-        for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
-    }
-}
-
-// A triangle with no real clip plane crossed: the same records, counts and
-// order of decisions as the clip path of setup_primitive gives with n = 3.
+// A triangle with no real clip plane crossed, from the vertices' precomputed
+// window positions (window_vertices.h): the same records, counts and order
+// of decisions as the clip path of setup_primitive gives with n = 3.
 int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t, 3>& idx, TriangleRecord* out,
                     FrameStats& stats, AttributePlane* out_varyings) {
     const DrawSetup& draw = *ctx.draw;
     const ShadedVertices& sv = *ctx.verts;
     WindowVertex tri[3];
-    for (int i = 0; i < 3; ++i) tri[i] = WindowVertex{sv.window_x[idx[i]], sv.window_y[idx[i]], 0.0f, 0.0f};
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t k = idx[i];
+        // Affine interpolation weighs every vertex 1 (as on the clip path below).
+        tri[i] = WindowVertex{sv.window_x[k], sv.window_y[k], sv.window_z[k], ctx.affine ? 1.0f : sv.clip[3][k]};
+    }
     const std::int64_t area2 = signed_area2(tri[0], tri[1], tri[2]);
     const bool front = (area2 > 0) != (draw.front_face == FrontFace::CW);
     if (area2 == 0 || culled(draw, front)) {  // zero area: no pixels (pipeline.md 4)
@@ -86,9 +66,16 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
         return 0;
     }
     ++stats.triangles_drawn;
+    float* const* side = ctx.two_sided && !front ? sv.back : sv.front;
+    // Flat shading takes the provoking (last) vertex.
     float rgba[3][4];
-    gather_unclipped(ctx, idx, front, tri, rgba);
     const float* colors[3] = {rgba[0], rgba[1], rgba[2]};
+    if (ctx.smooth) {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 4; ++j) rgba[i][j] = side[j][idx[i]];
+    } else {
+        for (int j = 0; j < 4; ++j) rgba[2][j] = side[j][idx[2]];
+    }
     const int nv = ctx.clip_space.varyings;
     float vary[3][kMaxVaryings];
     const float* varyings[3] = {vary[0], vary[1], vary[2]};
@@ -102,35 +89,27 @@ int setup_unclipped(const PrimitiveContext& ctx, const std::array<std::uint32_t,
 
 }  // namespace
 
-TriangleBatchParams make_batch_params(const PrimitiveContext& ctx) {
+TriangleBatchInputs make_batch_inputs(const PrimitiveContext& ctx) {
     const DrawSetup& draw = *ctx.draw;
-    TriangleBatchParams p;
-    p.outcode = ctx.verts->outcode;
-    p.window_x = ctx.verts->window_x;
-    p.window_y = ctx.verts->window_y;
-    p.x0 = ctx.viewport.x0;
-    p.y0 = ctx.viewport.y0;
-    p.x1 = ctx.viewport.x1;
-    p.y1 = ctx.viewport.y1;
-    p.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
-    p.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
-    p.clockwise_front = draw.front_face == FrontFace::CW;
-    return p;
-}
-
-SmallTriangleInputs make_small_triangle_inputs(const PrimitiveContext& ctx) {
     const ShadedVertices& v = *ctx.verts;
-    SmallTriangleInputs in;
+    TriangleBatchInputs in;
+    in.outcode = v.outcode;
     in.window_x = v.window_x;
     in.window_y = v.window_y;
     in.window_z = v.window_z;
     in.clip_w = v.clip[3];
     in.front = v.front;
     in.back = v.back;
+    in.x0 = ctx.viewport.x0;
+    in.y0 = ctx.viewport.y0;
+    in.x1 = ctx.viewport.x1;
+    in.y1 = ctx.viewport.y1;
+    in.cull_front = draw.cull_face == CullFace::Front || draw.cull_face == CullFace::FrontAndBack;
+    in.cull_back = draw.cull_face == CullFace::Back || draw.cull_face == CullFace::FrontAndBack;
+    in.clockwise_front = draw.front_face == FrontFace::CW;
     in.two_sided = ctx.two_sided;
     in.smooth = ctx.smooth;
     in.affine = ctx.affine;
-    in.clockwise_front = ctx.draw->front_face == FrontFace::CW;
     return in;
 }
 

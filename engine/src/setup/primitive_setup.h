@@ -48,10 +48,8 @@ inline constexpr int kMaxTrianglesPerPrimitive = kMaxClipVertices - 2;
 int setup_primitive(const PrimitiveContext& ctx, std::size_t t, TriangleRecord* out, FrameStats& stats,
                     AttributePlane* out_varyings = nullptr);
 
-// The batch kernels' view of a draw (triangle_batch.h): what classification
-// reads (the context's verts need outcodes and window positions) and what
-// the small triangles' planes read.
-TriangleBatchParams make_batch_params(const PrimitiveContext& ctx);
-SmallTriangleInputs make_small_triangle_inputs(const PrimitiveContext& ctx);
+// The batch kernels' view of a draw (triangle_batch.h); the context's
+// verts need outcodes and window positions.
+TriangleBatchInputs make_batch_inputs(const PrimitiveContext& ctx);
 
 }  // namespace tessera::detail

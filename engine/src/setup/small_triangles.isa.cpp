@@ -1,9 +1,10 @@
 // small_triangle_blocks (triangle_batch.h), compiled once per instruction
-// set: the BlockRecords of several small triangles at once. The planes are the double-precision planes of set_triangle_planes
-// and make_block_record (triangle_setup.cpp, block_planes.h): the same IEEE
-// operations in the same order, so the same bits, computed in double lanes
-// (GCC/Clang vector extensions: simd/ has float and int lanes only), half
-// as many as the level's float lanes (one at the scalar level).
+// set: the BlockRecords of several small triangles at once. Their planes
+// are those of setup_triangle and make_block_record (triangle_setup.cpp,
+// block_planes.h): the same IEEE double operations in the same order, so
+// the same bits, in double lanes (GCC/Clang vector extensions: simd/ has
+// float and int lanes only), half as many as the level's float lanes (one
+// at the scalar level).
 //
 // ODR safety: compiled four times with different -m flags, so it calls no
 // inline function outside an ISA namespace (no STL).
@@ -105,9 +106,9 @@ struct Outputs {
     alignas(64) float z_lo[kCorners][K], z_hi[kCorners][K];
 };
 
-// set_triangle_planes and make_block_record for slots [j, j + D).
+// setup_triangle's planes and make_block_record for slots [j, j + D).
 void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
-    // double(snapped) / 256, as set_triangle_planes.
+    // double(snapped) / 256, as setup_triangle.
     const auto pixels = [&](const std::int32_t* p) { return load_int(p + j) / double(kSubpixelOne); };
     const VD px0 = pixels(in.x[0]), py0 = pixels(in.y[0]);
     const VD dx1 = pixels(in.x[1]) - px0, dy1 = pixels(in.y[1]) - py0;
@@ -162,7 +163,7 @@ void planes(const Inputs& in, bool smooth, Outputs& out, int j) {
 
 }  // namespace
 
-int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatch& b, BlockRecord* out) {
+int small_triangle_blocks(const TriangleBatchInputs& in, int count, TriangleBatch& b, BlockRecord* out) {
     static_assert(sizeof(Inputs) + sizeof(Outputs) < 200 * 1024, "scratch on the stack");
     Inputs s;
     Outputs o;

@@ -32,13 +32,20 @@ inline constexpr std::int32_t kMaxBatchExtent = 1 << 14;
 static_assert(2 * std::int64_t(kMaxBatchExtent) * (kMaxBatchExtent + kBlockSize * kSubpixelOne) + 1 <
               (std::int64_t(1) << 31));
 
-struct TriangleBatchParams {
-    const std::uint32_t* outcode = nullptr;  // ShadedVertices::outcode, window_x, window_y
+// What the batch kernels read of a draw (ShadedVertices, DrawSetup):
+// make_batch_inputs (primitive_setup.h).
+struct TriangleBatchInputs {
+    const std::uint32_t* outcode = nullptr;  // ShadedVertices::outcode, window_*
     const std::int32_t* window_x = nullptr;
     const std::int32_t* window_y = nullptr;
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the draw's pixel rectangle (Viewport)
+    const float* window_z = nullptr;
+    const float* clip_w = nullptr;        // ShadedVertices::clip[3]
+    const float* const* front = nullptr;  // 4 channels
+    const float* const* back = nullptr;   // 4 channels, with two_sided
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;   // the draw's pixel rectangle (Viewport)
     bool cull_front = false, cull_back = false;
     bool clockwise_front = false;  // FrontFace::CW
+    bool two_sided = false, smooth = true, affine = false;
 };
 
 enum TriangleClass : std::int32_t {
@@ -64,26 +71,15 @@ struct TriangleBatch {
     std::uint8_t blocks[kTriangleBatch];  // small_triangle_blocks: BlockRecords of triangle i (0 if not small)
 };
 
-// What small_triangle_blocks reads of a draw (ShadedVertices, DrawSetup).
-struct SmallTriangleInputs {
-    const std::int32_t* window_x = nullptr;
-    const std::int32_t* window_y = nullptr;
-    const float* window_z = nullptr;
-    const float* clip_w = nullptr;          // ShadedVertices::clip[3]
-    const float* const* front = nullptr;    // 4 channels
-    const float* const* back = nullptr;     // 4 channels, with two_sided
-    bool two_sided = false, smooth = true, affine = false, clockwise_front = false;
-};
-
 // Classifies triangles [0, count) of `batch` (count <= kTriangleBatch).
-using ClassifyTrianglesFn = void (*)(const TriangleBatchParams& p, int count, TriangleBatch& batch);
+using ClassifyTrianglesFn = void (*)(const TriangleBatchInputs& in, int count, TriangleBatch& batch);
 // For the kTriangleSmall triangles of a classified batch, in triangle order:
 // the record setup_primitive gives each, cut into the up to 4 blocks its
 // pixel box overlaps (make_block_record of each block's part of its
 // coverage; left blocks first, top first), the same bits (the same IEEE
 // double operations, in lanes), into out (room for 4 per small triangle).
 // Sets batch.blocks. Returns how many were written.
-using SmallTriangleBlocksFn = int (*)(const SmallTriangleInputs& in, int count, TriangleBatch& batch,
+using SmallTriangleBlocksFn = int (*)(const TriangleBatchInputs& in, int count, TriangleBatch& batch,
                                       BlockRecord* out);
 
 struct TriangleBatchKernels {
@@ -93,8 +89,8 @@ struct TriangleBatchKernels {
 
 #define TESSERA_DECLARE_BATCH_KERNELS(ns)                                                               \
     namespace ns {                                                                                      \
-    void classify_triangles(const TriangleBatchParams& p, int count, TriangleBatch& batch);             \
-    int small_triangle_blocks(const SmallTriangleInputs& in, int count, TriangleBatch& batch, BlockRecord* out); \
+    void classify_triangles(const TriangleBatchInputs& in, int count, TriangleBatch& batch);             \
+    int small_triangle_blocks(const TriangleBatchInputs& in, int count, TriangleBatch& batch, BlockRecord* out); \
     }
 TESSERA_FOR_EACH_ISA(TESSERA_DECLARE_BATCH_KERNELS)
 #undef TESSERA_DECLARE_BATCH_KERNELS

@@ -20,11 +20,6 @@ using VM = simd::isa_lanes::vmask;
 constexpr int N = VI::width;
 static_assert(kTriangleBatch % N == 0);
 
-// Bits that send a triangle to the per-triangle path: a real clip plane
-// (all but the frustum x/y planes, which the guard band covers) or a
-// non-finite vertex.
-constexpr std::uint32_t kNeedsPerTriangle = ~kFrustumXYMask;
-
 struct Edge {
     VI a, b, bias;  // E(P) = a (Px - px) + b (Py - py) + bias, bias = -1 on exclusive edges
     VI px, py;
@@ -50,15 +45,18 @@ int max_lane(VI v) {
     return m;
 }
 
-void classify(const TriangleBatchParams& p, TriangleBatch& b, int first) {
+void classify(const TriangleBatchInputs& p, TriangleBatch& b, int first) {
     const VI i0 = VI::load(b.v[0] + first), i1 = VI::load(b.v[1] + first), i2 = VI::load(b.v[2] + first);
     const auto* codes = reinterpret_cast<const std::int32_t*>(p.outcode);
     const VI c0 = gather(codes, i0), c1 = gather(codes, i1), c2 = gather(codes, i2);
     const VI x0 = gather(p.window_x, i0), x1 = gather(p.window_x, i1), x2 = gather(p.window_x, i2);
     const VI y0 = gather(p.window_y, i0), y1 = gather(p.window_y, i1), y2 = gather(p.window_y, i2);
 
-    // setup_primitive's trivial decisions go to the per-triangle path.
-    const VM plain = cmp_eq((c0 | c1 | c2) & VI(std::int32_t(kNeedsPerTriangle)), VI(0)) &
+    // setup_primitive's trivial decisions go to the per-triangle path: a
+    // real clip plane or a non-finite vertex (kClipNonFinite is in
+    // kRealClipMask), or all three outside one plane.
+    static_assert((kRealClipMask & kClipNonFinite) != 0);
+    const VM plain = cmp_eq((c0 | c1 | c2) & VI(std::int32_t(kRealClipMask)), VI(0)) &
                      cmp_eq(c0 & c1 & c2, VI(0));
     const VI min_x = min(min(x0, x1), x2), max_x = max(max(x0, x1), x2);
     const VI min_y = min(min(y0, y1), y2), max_y = max(max(y0, y1), y2);
@@ -120,8 +118,7 @@ void classify(const TriangleBatchParams& p, TriangleBatch& b, int first) {
                 mask_hi = mask_hi | bits;
             for (int k = 0; k < 3; ++k) row_start[k] = row_start[k] + (e[k].b << kSubpixelBits);
         }
-        const VM nothing = small_lanes & cmp_eq(mask_lo | mask_hi, VI(0));
-        small_lanes = small_lanes & ~nothing;
+        small_lanes = small_lanes & cmp_neq(mask_lo | mask_hi, VI(0));  // covering no center: no pixels
     }
 
     VI kind = select(undecided, VI(kTrianglePerTriangle), VI(kTriangleNoPixels));
@@ -137,7 +134,7 @@ void classify(const TriangleBatchParams& p, TriangleBatch& b, int first) {
 
 }  // namespace
 
-void classify_triangles(const TriangleBatchParams& p, int count, TriangleBatch& b) {
+void classify_triangles(const TriangleBatchInputs& p, int count, TriangleBatch& b) {
     // Whole vectors: lanes past count repeat vertex 0 of triangle 0 (valid
     // indices) and are ignored by the caller.
     for (int i = count; i < (count + N - 1) / N * N; ++i)

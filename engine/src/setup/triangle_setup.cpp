@@ -145,13 +145,6 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
         out.flags |= kTriangleBlockMask;
     }
 
-    set_triangle_planes(v, area2, colors, flat_color, smooth, out, varyings, varying_count, varying_out);
-    return true;
-}
-
-void set_triangle_planes(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
-                         const float* flat_color, bool smooth, TriangleRecord& out, const float* const varyings[3],
-                         int varying_count, AttributePlane* varying_out) {
     double px[3], py[3];
     for (int i = 0; i < 3; ++i) {
         px[i] = double(v[i].x) / kSubpixelOne;
@@ -167,7 +160,7 @@ void set_triangle_planes(const WindowVertex v[3], std::int64_t area2, const floa
     if (!smooth && varying_count == 0) {
         out.q = constant_plane(1.0f);
         for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
-        return;
+        return true;
     }
     // Perspective-correct colors and varyings: interpolate a/w and 1/w
     // linearly in window space. Both are scaled by w_min so they stay near 1
@@ -182,12 +175,13 @@ void set_triangle_planes(const WindowVertex v[3], std::int64_t area2, const floa
     }
     if (!smooth) {
         for (int k = 0; k < 4; ++k) out.color[k] = constant_plane(flat_color[k]);
-        return;
+        return true;
     }
     for (int k = 0; k < 4; ++k) {
         const double cq[3] = {colors[0][k] * q[0], colors[1][k] * q[1], colors[2][k] * q[2]};
         out.color[k] = make_plane(px, py, cq, inv_area2);
     }
+    return true;
 }
 
 BlockRecord make_block_record(const TriangleRecord& t) {

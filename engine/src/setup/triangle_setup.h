@@ -66,14 +66,6 @@ bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* co
                     const float* const varyings[3] = nullptr, int varying_count = 0,
                     AttributePlane* varying_out = nullptr);
 
-// The plane part of setup_triangle: origin, z, q, colors and varyings of a
-// counterclockwise triangle v[0..2] (area2 > 0), the same arguments
-// otherwise. Leaves the edges, box, flags and mask of `out` alone.
-void set_triangle_planes(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
-                         const float* flat_color, bool smooth, TriangleRecord& out,
-                         const float* const varyings[3] = nullptr, int varying_count = 0,
-                         AttributePlane* varying_out = nullptr);
-
 // The compact form of a kTriangleBlockMask record (triangle_record.h).
 BlockRecord make_block_record(const TriangleRecord& t);
 // The part of record t's pixels `mask` inside the block whose first pixel is
