@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <string>
@@ -110,6 +111,56 @@ FrameStats render(Mesh& m, const Case& c, SimdLevel level, bool batches, std::si
     return test::render(fb, draws, o);
 }
 
+// Draws the mesh on the per-triangle path, then batched at every level and
+// chunk size, and checks the same bytes and counts. Returns the
+// per-triangle path's counts.
+FrameStats expect_batches_draw_the_same(Mesh& mesh, const Case& c, std::initializer_list<std::size_t> chunks) {
+    Framebuffer expected(kW, kH);
+    const FrameStats want = render(mesh, c, SimdLevel::Scalar, false, 700, expected);
+    for (SimdLevel level : test::supported_levels())
+        for (std::size_t chunk : chunks) {
+            SCOPED_TRACE("level " + std::to_string(int(level)) + " chunk " + std::to_string(chunk));
+            Framebuffer got(kW, kH);
+            const FrameStats s = render(mesh, c, level, true, chunk, got);
+            test::expect_same_triangle_counts(s, want);
+            EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
+            EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
+            if (::testing::Test::HasFailure()) return want;
+        }
+    return want;
+}
+
+// A mesh's draw as setup sees it: the shaded vertices with their outcodes
+// and window positions.
+struct SetupInput {
+    detail::DrawSetup draw;
+    detail::ShadedVertices verts;
+    test::WindowVertexArrays window;
+
+    explicit SetupInput(Mesh& mesh) {
+        draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
+        verts = mesh.soup.view();
+        window.attach(verts);
+        detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, verts.count, verts);
+    }
+    SetupInput(const SetupInput&) = delete;  // verts points into window
+    SetupInput& operator=(const SetupInput&) = delete;
+};
+
+// The records of the whole draw set up in one chunk, batched or not.
+struct ChunkCounts {
+    std::size_t blocks = 0, records = 0;
+};
+ChunkCounts set_up_in_one_chunk(const SetupInput& in, bool batched) {
+    detail::FrameBins bins;
+    bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched});
+    const std::size_t first = bins.add_chunks(1);
+    FrameStats stats;
+    bins.setup_chunk(first, in.draw, in.verts, 0, detail::primitive_count(in.draw.primitives), stats);
+    const detail::BinChunk& ch = *bins.impl().chunk_pool[first];
+    return ChunkCounts{ch.block_count, ch.record_count};
+}
+
 TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
     const Case cases[] = {
         {},
@@ -127,9 +178,10 @@ TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
     };
     std::uint32_t seed = 3;
     for (const Case& c : cases) {
+        SCOPED_TRACE("case seed " + std::to_string(seed));
         Mesh mesh = make_mesh(seed++, c.two_sided);
-        Framebuffer expected(kW, kH);
-        const FrameStats want = render(mesh, c, SimdLevel::Scalar, false, 700, expected);
+        const FrameStats want = expect_batches_draw_the_same(mesh, c, {5, 700});  // tails and whole batches
+        if (::testing::Test::HasFailure()) return;
         // The mix has every kind of triangle.
         if (c.cull != CullFace::FrontAndBack) {
             EXPECT_GT(want.triangles_drawn, 1000u);
@@ -140,17 +192,6 @@ TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
         }
         EXPECT_GT(want.triangles_dropped, 0u);
         EXPECT_GT(want.triangles_clipped, want.triangles_rejected);
-        for (SimdLevel level : test::supported_levels())
-            for (std::size_t chunk : {std::size_t(5), std::size_t(700)}) {  // tails and whole batches
-                SCOPED_TRACE("case " + std::to_string(seed) + " level " + std::to_string(int(level)) + " chunk " +
-                             std::to_string(chunk));
-                Framebuffer got(kW, kH);
-                const FrameStats s = render(mesh, c, level, true, chunk, got);
-                test::expect_same_triangle_counts(s, want);
-                EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
-                EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
-                if (::testing::Test::HasFailure()) return;
-            }
     }
 }
 
@@ -159,28 +200,13 @@ TEST(SetupBatch, BatchesDrawThePerTrianglePathsPixelsAndCounts) {
 // path keeps as TriangleRecords), and only the others are set up one by one.
 TEST(SetupBatch, SmallTrianglesBecomeBlockRecords) {
     Mesh mesh = make_mesh(11, false);
-    detail::DrawSetup draw;
-    draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
-    detail::ShadedVertices v = mesh.soup.view();
-    test::WindowVertexArrays window;
-    window.attach(v);
-    detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
-    std::size_t blocks[2], records[2];
-    for (int batched = 0; batched < 2; ++batched) {
-        detail::FrameBins bins;
-        bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched == 1});
-        const std::size_t first = bins.add_chunks(1);
-        FrameStats stats;
-        bins.setup_chunk(first, draw, v, 0, mesh.indices.size() / 3, stats);
-        const detail::BinChunk& ch = *bins.impl().chunk_pool[first];
-        blocks[batched] = ch.block_count;
-        records[batched] = ch.record_count;
-    }
-    EXPECT_GT(blocks[0], 500u);
-    EXPECT_GT(records[0], 200u);
-    EXPECT_GT(blocks[1], blocks[0] + 300);  // the straddling ones, in 2 or 4 pieces
-    EXPECT_LT(records[1], records[0] / 2);  // bigger boxes and handed-over triangles
-    EXPECT_GT(records[1], 100u);
+    const SetupInput in(mesh);
+    const ChunkCounts per_triangle = set_up_in_one_chunk(in, false), batched = set_up_in_one_chunk(in, true);
+    EXPECT_GT(per_triangle.blocks, 500u);
+    EXPECT_GT(per_triangle.records, 200u);
+    EXPECT_GT(batched.blocks, per_triangle.blocks + 300);    // the straddling ones, in 2 or 4 pieces
+    EXPECT_LT(batched.records, per_triangle.records / 2);  // bigger boxes and handed-over triangles
+    EXPECT_GT(batched.records, 100u);
 }
 
 // A run of triangles bigger than 8x8 pixels makes the batches hand the
@@ -199,37 +225,12 @@ TEST(SetupBatch, BigTrianglesSkipTheLanesAndSmallOnesBringThemBack) {
                                                             u(rng), 1.0f + u(rng), kW, kH,
                                                             glm::vec4(u(rng), u(rng), u(rng), 0.7f)));
         }
-    const Case c;
-    Framebuffer expected(kW, kH);
-    const FrameStats want = render(mesh, c, SimdLevel::Scalar, false, 100000, expected);
-    for (SimdLevel level : test::supported_levels()) {
-        SCOPED_TRACE("level " + std::to_string(int(level)));
-        Framebuffer got(kW, kH);
-        const FrameStats s = render(mesh, c, level, true, 100000, got);
-        EXPECT_EQ(s.triangles_drawn, want.triangles_drawn);
-        EXPECT_EQ(s.triangles_culled, want.triangles_culled);
-        EXPECT_EQ(s.pixels_shaded, want.pixels_shaded);
-        EXPECT_TRUE(test::bytes(got) == test::bytes(expected));
-    }
+    expect_batches_draw_the_same(mesh, Case{}, {100000});
     // The small middle part was classified in lanes: its straddling
     // triangles became several BlockRecords, which the per-triangle path
     // keeps as TriangleRecords.
-    detail::DrawSetup draw;
-    draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
-    detail::ShadedVertices v = mesh.soup.view();
-    test::WindowVertexArrays window;
-    window.attach(v);
-    detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
-    std::size_t blocks[2];
-    for (int batched = 0; batched < 2; ++batched) {
-        detail::FrameBins bins;
-        bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched == 1});
-        const std::size_t first = bins.add_chunks(1);
-        FrameStats stats;
-        bins.setup_chunk(first, draw, v, 0, mesh.indices.size() / 3, stats);
-        blocks[batched] = bins.impl().chunk_pool[first]->block_count;
-    }
-    EXPECT_GT(blocks[1], blocks[0] + 50);
+    const SetupInput in(mesh);
+    EXPECT_GT(set_up_in_one_chunk(in, true).blocks, set_up_in_one_chunk(in, false).blocks + 50);
 }
 
 // The lanes' BlockRecords are bit for bit those of the per-triangle record
@@ -238,19 +239,13 @@ TEST(SetupBatch, BigTrianglesSkipTheLanesAndSmallOnesBringThemBack) {
 TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
     for (int variant = 0; variant < 4; ++variant) {
         Mesh mesh = make_mesh(21 + std::uint32_t(variant), variant == 2);
-        detail::DrawSetup draw;
-        draw.primitives = test::primitive_stream(Primitive::Triangles, mesh.indices, mesh.soup.count);
-        draw.shade_model = variant == 1 ? ShadeModel::Flat : ShadeModel::Smooth;
-        draw.two_sided = variant == 2;
-        draw.affine = variant == 3;
-        detail::ShadedVertices v = mesh.soup.view();
-        test::WindowVertexArrays window;
-        window.attach(v);
-        detail::window_vertices_for(SimdLevel::Scalar)(detail::make_window_params(0, kW, kH), 0, v.count, v);
-        const detail::PrimitiveContext ctx = detail::make_primitive_context(draw, v, kW, kH);
+        SetupInput input(mesh);
+        input.draw.shade_model = variant == 1 ? ShadeModel::Flat : ShadeModel::Smooth;
+        input.draw.two_sided = variant == 2;
+        input.draw.affine = variant == 3;
+        const detail::PrimitiveContext ctx = detail::make_primitive_context(input.draw, input.verts, kW, kH);
 
-        const detail::TriangleBatchParams params = detail::make_batch_params(ctx);
-        const detail::SmallTriangleInputs in = detail::make_small_triangle_inputs(ctx);
+        const detail::TriangleBatchInputs in = detail::make_batch_inputs(ctx);
         const std::size_t triangles = mesh.indices.size() / 3;
         std::size_t compared = 0;
         for (SimdLevel level : test::supported_levels()) {
@@ -259,7 +254,7 @@ TEST(SetupBatch, SmallTriangleBlocksAreThePerTriangleRecordsBlocks) {
                 detail::TriangleBatch batch;
                 for (int i = 0; i < detail::kTriangleBatch; ++i)
                     for (int k = 0; k < 3; ++k) batch.v[k][i] = std::int32_t(mesh.indices[3 * (first + i) + k]);
-                kernels.classify(params, detail::kTriangleBatch, batch);
+                kernels.classify(in, detail::kTriangleBatch, batch);
                 detail::BlockRecord got[4 * detail::kTriangleBatch];
                 const int made = kernels.small_blocks(in, detail::kTriangleBatch, batch, got);
                 int next = 0;
