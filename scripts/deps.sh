@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev
   libglm-dev libtbb-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libbenchmark-dev zlib1g-dev libosmesa6-dev mesa-common-dev doxygen
+  openimageio-tools  # libopenimageio-dev's CMake package names its tools: configure fails without them
 )
 missing=()
 for p in "${packages[@]}"; do
