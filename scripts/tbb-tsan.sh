@@ -11,14 +11,9 @@ prefix=$1
 if [ -f "$prefix/lib/cmake/TBB/TBBConfig.cmake" ]; then echo "$prefix"; exit 0; fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/lists/partial" "$work/parts"
-cat > "$work/parts/debian-src.sources" <<SRC
-Types: deb-src
-URIs: http://deb.debian.org/debian
-Suites: bookworm
-Components: main
-Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
-SRC
+mkdir -p "$work/lists/partial"
+# deb-src entries for the machine's own apt sources (its mirror, suites, keys).
+"$(dirname "$0")/deb-src-sources.sh" "$work/parts"
 apt_opts=(-o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$work/parts" -o "Dir::State::Lists=$work/lists")
 apt-get "${apt_opts[@]}" update -qq >&2
 version=$(dpkg-query -W -f='${source:Version}' libtbb-dev)
