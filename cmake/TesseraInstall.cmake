@@ -1,9 +1,7 @@
 # cmake --install: headers, static and shared libraries, the CMake package
-# (find_package(tessera CONFIG)) and pkg-config files.
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
+# (find_package(tessera CONFIG [COMPONENTS ...])) and pkg-config files.
+include(TesseraPackage)
 
-set(tessera_install_targets tessera_engine tessera_scene tessera_gles1)
 if(TESSERA_BUILD_SHARED)
   set_target_properties(tessera_engine_shared PROPERTIES EXPORT_NAME engine)
   set_target_properties(tessera_scene_shared PROPERTIES EXPORT_NAME scene)
@@ -11,27 +9,31 @@ if(TESSERA_BUILD_SHARED)
   set_target_properties(tessera_gles1 PROPERTIES EXPORT_NAME gles1_static)
   set_target_properties(tessera_engine PROPERTIES EXPORT_NAME engine_static)
   set_target_properties(tessera_scene PROPERTIES EXPORT_NAME scene_static)
-  list(APPEND tessera_install_targets tessera_engine_shared tessera_scene_shared tessera_gles1_shared)
 else()
   set_target_properties(tessera_engine PROPERTIES EXPORT_NAME engine)
   set_target_properties(tessera_scene PROPERTIES EXPORT_NAME scene)
   set_target_properties(tessera_gles1 PROPERTIES EXPORT_NAME gles1)
 endif()
+# The libraries of one component: <name> and, if built, <name>_shared.
+function(tessera_component_targets out name)
+  set(targets ${name})
+  if(TARGET ${name}_shared)
+    list(APPEND targets ${name}_shared)
+  endif()
+  set(${out} ${targets} PARENT_SCOPE)
+endfunction()
 
-install(TARGETS ${tessera_install_targets} EXPORT tesseraTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+tessera_component_targets(engine_targets tessera_engine)
+tessera_component_targets(scene_targets tessera_scene)
+tessera_component_targets(gles1_targets tessera_gles1)
+tessera_install_component(engine TARGETS ${engine_targets} PACKAGES glm TBB Threads)
+# The static scene library links these; the shared one hides them.
+tessera_install_component(scene TARGETS ${scene_targets} REQUIRES engine
+  PACKAGES tinyobjloader ZLIB OpenImageIO
+  MODULES ${PROJECT_SOURCE_DIR}/cmake/TesseraOpenImageIO.cmake)  # the fix for Debian 12's OpenImageIO
+tessera_install_component(gles1 TARGETS ${gles1_targets} REQUIRES engine)
+tessera_install_package()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/tessera DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT tesseraTargets NAMESPACE tessera:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)
-
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tesseraConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/tesseraConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/tesseraConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/tesseraConfig.cmake ${PROJECT_BINARY_DIR}/tesseraConfigVersion.cmake
-  ${PROJECT_SOURCE_DIR}/cmake/TesseraOpenImageIO.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tessera)
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera.pc.in ${PROJECT_BINARY_DIR}/tessera.pc @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera_scene.pc.in ${PROJECT_BINARY_DIR}/tessera_scene.pc @ONLY)
