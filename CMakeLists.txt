@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(tessera VERSION 0.1.0 LANGUAGES CXX)
 
-# Release by default: tessera is a renderer, its users want speed.
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default: tessera is a renderer, its users want speed. (Inside a
+# parent project, the parent's build type stands.)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -12,9 +13,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(TESSERA_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(TESSERA_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(TESSERA_BUILD_APPS "Build the command-line tools" ON)
+# Tests, benchmarks and tools are tessera's own: a parent project that adds
+# tessera (add_subdirectory, FetchContent) gets only the libraries, and needs
+# neither GoogleTest, Google Benchmark nor OSMesa (the oracle's).
+option(TESSERA_BUILD_TESTS "Build the GoogleTest suite (needs OSMesa for the oracle tests)" ${PROJECT_IS_TOP_LEVEL})
+option(TESSERA_BUILD_ORACLE_TESTS "Build the tests against Mesa's llvmpipe (tests/conformance: needs OSMesa)" ON)
+option(TESSERA_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(TESSERA_BUILD_APPS "Build the command-line tools" ${PROJECT_IS_TOP_LEVEL})
 option(TESSERA_BUILD_SHARED "Also build shared libraries (libtessera.so, libtessera_scene.so)" ON)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")

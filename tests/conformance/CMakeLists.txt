@@ -1,9 +1,15 @@
 # Conformance: tessera against Mesa's llvmpipe, driven through OSMesa with
 # legacy fixed-function OpenGL (osmesa_oracle.h).
+# Only these tests (and the llvmpipe benchmark) need OSMesa.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_path(TESSERA_GL_INCLUDE_DIR GL/gl.h REQUIRED)          # mesa-common-dev
-find_path(TESSERA_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libosmesa6-dev
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+find_path(TESSERA_GL_INCLUDE_DIR GL/gl.h)          # mesa-common-dev
+find_path(TESSERA_OSMESA_INCLUDE_DIR GL/osmesa.h)  # libosmesa6-dev
+if(NOT OSMESA_FOUND OR NOT TESSERA_GL_INCLUDE_DIR OR NOT TESSERA_OSMESA_INCLUDE_DIR)
+  message(FATAL_ERROR "The oracle tests (tests/conformance) need OSMesa and the GL headers "
+    "(Debian: libosmesa6-dev mesa-common-dev; scripts/deps.sh installs them). "
+    "Without them, configure with -DTESSERA_BUILD_ORACLE_TESTS=OFF.")
+endif()
 find_package(OpenImageIO REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
