@@ -37,3 +37,12 @@ add_executable(tessera-osmesa-render osmesa_render_main.cpp)
 target_link_libraries(tessera-osmesa-render PRIVATE tessera_osmesa_oracle tessera::scene
   OpenImageIO::OpenImageIO)
 tessera_warnings(tessera-osmesa-render)
+
+# The same bar through the PNG file tessera-dump writes (translucent scenes).
+if(TARGET tessera-dump)
+  tessera_test(tessera_conformance_dump_file_test SOURCES dump_file_conformance_test.cpp
+    LIBS tessera_osmesa_oracle tessera::scene OpenImageIO::OpenImageIO)
+  target_compile_definitions(tessera_conformance_dump_file_test PRIVATE
+    TESSERA_DUMP_EXE="$<TARGET_FILE:tessera-dump>")
+  add_dependencies(tessera_conformance_dump_file_test tessera-dump)
+endif()

@@ -7,7 +7,7 @@ tessera_test(tessera_determinism_test SOURCES determinism_test.cpp LIBS tessera_
 tessera_test(tessera_fog_test SOURCES fog_test.cpp LIBS tessera_engine)
 tessera_test(tessera_alpha_scissor_test SOURCES alpha_scissor_test.cpp LIBS tessera_engine LABELS threads)
 if(TARGET tessera-dump)
-  tessera_test(tessera_dump_cli_test SOURCES dump_cli_test.cpp LIBS tessera_scene)
+  tessera_test(tessera_dump_cli_test SOURCES dump_cli_test.cpp LIBS tessera_scene OpenImageIO::OpenImageIO)
   target_compile_definitions(tessera_dump_cli_test PRIVATE TESSERA_DUMP_EXE="$<TARGET_FILE:tessera-dump>")
   add_dependencies(tessera_dump_cli_test tessera-dump)
 endif()

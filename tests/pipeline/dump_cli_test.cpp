@@ -1,16 +1,24 @@
 // tessera-dump as a user runs it: exit codes, messages, outputs, --stats.
+#include "support/stored_image.h"
+
+#include <tessera/scene/scene.h>
+#include <tessera/tessera.h>
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
+using tessera::test::read_stored_image;
 
 struct Result {
     int exit_code;
@@ -126,6 +134,87 @@ TEST(DumpCli, NonFiniteCoordinatesAreDroppedAndCountedNotAnError) {
     ASSERT_EQ(r.exit_code, 0) << r.out;
     EXPECT_NE(r.out.find("\"triangles_dropped\": 1"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"triangles_drawn\": 1"), std::string::npos) << r.out;
+}
+
+// A frame with translucent pixels everywhere: a clear color of alpha 0, an
+// unblended sphere whose diffuse alpha 0.45 is stored as is, and an
+// alpha-blended one (blending blends alpha too: 0.45 * 0.45 over alpha 0).
+constexpr const char* kTranslucentScene = R"({"format": "tessera-scene/1", "width": 48, "height": 32,
+  "clear": {"color": [0.05, 0.1, 0.2, 0]},
+  "camera": {"ortho": {"left": -1.5, "right": 1.5, "bottom": -1, "top": 1, "near": -2, "far": 2}},
+  "lights": [{"position": [0.3, 0.5, 1, 0]}],
+  "objects": [
+    {"mesh": {"sphere": {"radius": 0.7, "slices": 24, "stacks": 12}}, "transform": [{"translate": [-0.75, 0, 0]}],
+     "material": {"diffuse": [0.35, 0.3, 0.9, 0.45]}},
+    {"mesh": {"sphere": {"radius": 0.7, "slices": 24, "stacks": 12}}, "transform": [{"translate": [0.75, 0, 0]}],
+     "material": {"diffuse": [0.35, 0.3, 0.9, 0.45]}, "blend": "alpha"}]})";
+
+// The framebuffer of a scene rendered in this process, top row first.
+std::vector<std::uint8_t> render_in_memory(const std::string& scene_text) {
+    const tessera::scene::Scene scene = tessera::scene::parse_scene(scene_text, ".");
+    tessera::Device device;
+    tessera::Framebuffer fb(scene.width, scene.height);
+    const tessera::Frame frame = scene.make_frame();
+    device.submit(frame, fb).wait();
+    return fb.read_rgba8_top_down();
+}
+
+// How many of the pixels' bytes differ, and the first differing pixel.
+std::string differences(const std::vector<std::uint8_t>& expected, const std::vector<std::uint8_t>& got,
+                        int channels) {
+    std::size_t count = 0, first = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        if (expected[i] != got[i] && count++ == 0) first = i - i % std::size_t(channels);
+    if (count == 0) return "none";
+    std::ostringstream text;
+    text << count << " bytes differ; first at byte " << first << ": expected";
+    for (int c = 0; c < channels; ++c) text << ' ' << int(expected[first + std::size_t(c)]);
+    text << ", file";
+    for (int c = 0; c < channels; ++c) text << ' ' << int(got[first + std::size_t(c)]);
+    return text.str();
+}
+
+TEST(DumpCli, ImageFilesHoldTheFramebufferBytesAsRendered) {
+    const fs::path dir = temp_dir();
+    const fs::path scene = write_file(dir / "translucent.json", kTranslucentScene);
+    const std::vector<std::uint8_t> framebuffer = render_in_memory(kTranslucentScene);
+    std::size_t clear_alpha = 0, partial_alpha = 0;
+    for (std::size_t i = 3; i < framebuffer.size(); i += 4) {
+        clear_alpha += framebuffer[i] == 0;
+        partial_alpha += framebuffer[i] > 0 && framebuffer[i] < 255;
+    }
+    ASSERT_GT(clear_alpha, 100u) << "the scene must leave pixels of alpha 0";
+    ASSERT_GT(partial_alpha, 300u) << "the scene must draw translucent pixels";
+
+    struct Format {
+        const char* extension;
+        bool records_unassociated_alpha;  // EXR's convention is associated alpha; BMP records neither
+    };
+    for (const Format f : {Format{"png", true}, Format{"tif", true}, Format{"tga", true}, Format{"bmp", false},
+                           Format{"exr", false}}) {
+        SCOPED_TRACE(f.extension);
+        const fs::path out = dir / (std::string("translucent.") + f.extension);
+        const Result r = run(scene.string() + " -o " + out.string());
+        ASSERT_EQ(r.exit_code, 0) << r.out;
+        const tessera::test::StoredImage image = read_stored_image(out);
+        ASSERT_EQ(image.width, 48);
+        ASSERT_EQ(image.height, 32);
+        ASSERT_EQ(image.channels, 4);
+        if (f.records_unassociated_alpha) {
+            EXPECT_TRUE(image.says_unassociated_alpha);
+        }
+        EXPECT_TRUE(image.bytes == framebuffer) << differences(framebuffer, image.bytes, 4);
+    }
+    // A format without alpha gets the rendered RGB.
+    const fs::path ppm = dir / "translucent.ppm";
+    const Result r = run(scene.string() + " -o " + ppm.string());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const tessera::test::StoredImage image = read_stored_image(ppm);
+    ASSERT_EQ(image.channels, 3);
+    std::vector<std::uint8_t> rgb;
+    for (std::size_t i = 0; i < framebuffer.size(); ++i)
+        if (i % 4 != 3) rgb.push_back(framebuffer[i]);
+    EXPECT_TRUE(image.bytes == rgb) << differences(rgb, image.bytes, 3);
 }
 
 }  // namespace
