@@ -7,6 +7,9 @@
 // --stats prints one JSON object: frame times (the frame alone: clear, draws,
 // finish), counters, and per draw the kernel variants it ran.
 //
+// The image file holds the framebuffer's bytes as rendered, RGB not
+// multiplied by alpha (apps/common/image_io.h).
+//
 // Exit codes: 0 success, 2 bad input (message on stderr), 1 other failure.
 #include "image_io.h"
 
@@ -26,7 +29,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: tessera-dump SCENE.json -o OUT.{png,exr,tif,...} [--threads N] [--tile-size N]\n"
+    "usage: tessera-dump SCENE.json -o OUT.{png,tif,tga,bmp,exr,ppm,...} [--threads N] [--tile-size N]\n"
     "                    [--frames N] [--simd auto|scalar|sse4|avx2|avx512] [--generic-kernels] [--stats]\n";
 
 struct BadInput {

@@ -13,6 +13,7 @@
 // pixel differs by more than 8/255, or with TESSERA_CONFORMANCE_VERBOSE=1,
 // it prints the worst pixels with both colors and both depths.
 #include "image_compare.h"
+#include "image_io.h"
 #include "osmesa_oracle.h"
 
 #include <tessera/tessera.h>
@@ -184,8 +185,8 @@ TEST_P(Conformance, MatchesLlvmpipe) {
         const fs::path out = TESSERA_CONFORMANCE_OUT_DIR;
         fs::create_directories(out);
         const std::string stem = name + "." + to_string(simd);
-        write_rgba8(out / (stem + ".tessera.png"), ours, w, h);
-        write_rgba8(out / (name + ".llvmpipe.png"), ref, w, h);
+        apps::write_rgba8((out / (stem + ".tessera.png")).string(), w, h, ours);
+        apps::write_rgba8((out / (name + ".llvmpipe.png")).string(), w, h, ref);
         write_diff_image(out / (stem + ".diff.png"), ours, ref, w, h);
         std::printf("images written to %s/%s.{tessera,diff}.png and %s.llvmpipe.png\n", out.c_str(), stem.c_str(),
                     name.c_str());

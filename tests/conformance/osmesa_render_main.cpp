@@ -8,11 +8,10 @@
 // (e.g. a tessera render from the frame dumper, or a softpipe render) and
 // exits with 1 when they fail the conformance bar.
 #include "image_compare.h"
+#include "image_io.h"
 #include "osmesa_oracle.h"
 
 #include <tessera/scene/scene.h>
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -32,18 +31,13 @@ int usage() {
     return 2;
 }
 
+// The other image's pixels as its file stores them (not premultiplied).
 std::vector<std::uint8_t> read_rgba8(const std::string& file, int width, int height) {
-    auto in = OIIO::ImageInput::open(file);
-    if (!in) throw std::runtime_error("cannot read " + file + ": " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width != width || spec.height != height)
-        throw std::runtime_error(file + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+    tessera::apps::Rgba8Image image = tessera::apps::read_rgba8(file);
+    if (image.width != width || image.height != height)
+        throw std::runtime_error(file + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                                  ", the scene " + std::to_string(width) + "x" + std::to_string(height));
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 255);
-    const int channels = std::min(spec.nchannels, 4);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, rgba.data(), 4))
-        throw std::runtime_error("cannot read " + file + ": " + in->geterror());
-    return rgba;
+    return std::move(image.rgba);
 }
 
 }  // namespace
@@ -66,7 +60,7 @@ int main(int argc, char** argv) {
         const tessera::scene::Scene scene = tessera::scene::load_scene(scene_file);
         OsmesaInfo info;
         const std::vector<std::uint8_t> img = render_with_osmesa(scene, options, &info);
-        write_rgba8(out_file, img, scene.width, scene.height);
+        tessera::apps::write_rgba8(out_file, scene.width, scene.height, img);
         std::printf("%s: %dx%d, %s, %s\n", out_file.c_str(), scene.width, scene.height, info.renderer.c_str(),
                     info.version.c_str());
         if (compare_file.empty()) return 0;

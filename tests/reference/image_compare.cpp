@@ -1,6 +1,6 @@
 #include "image_compare.h"
 
-#include <OpenImageIO/imageio.h>
+#include "image_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,18 +65,6 @@ ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<st
     return compare_rgba8_masked(a, b, width, height, {});  // an empty mask selects every pixel
 }
 
-void write_rgba8(const std::filesystem::path& file, const std::vector<std::uint8_t>& rgba, int width,
-                 int height) {
-    if (rgba.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4)
-        throw std::invalid_argument("write_rgba8: buffer is not width*height*4 bytes");
-    auto out = OIIO::ImageOutput::create(file.string());
-    if (!out) throw std::runtime_error("cannot write " + file.string() + ": " + OIIO::geterror());
-    const OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
-    if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) ||
-        !out->close())
-        throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
-}
-
 void write_diff_image(const std::filesystem::path& file, const std::vector<std::uint8_t>& a,
                       const std::vector<std::uint8_t>& b, int width, int height) {
     check_sizes(a, b, width, height);
@@ -97,7 +85,7 @@ void write_diff_image(const std::filesystem::path& file, const std::vector<std::
         o[1] = worst > 8 ? 0 : amp;
         o[2] = 0;
     }
-    write_rgba8(file, out, width, height);
+    apps::write_rgba8(file.string(), width, height, out);
 }
 
 }  // namespace tessera::conformance

@@ -33,11 +33,6 @@ ImageDiff compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<st
 ImageDiff compare_rgba8_masked(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
                                int height, const std::vector<std::uint8_t>& mask);
 
-// Writes an RGBA8 image (top row first) as PNG (or any format OpenImageIO
-// knows by the extension). Throws std::runtime_error on failure.
-void write_rgba8(const std::filesystem::path& file, const std::vector<std::uint8_t>& rgba, int width,
-                 int height);
-
 // Writes a difference image: a dimmed gray copy of `a` where RGB agrees
 // within 1/255 (so the place is recognisable); elsewhere the largest channel
 // difference amplified (x16, at least 64), red for pixels differing by more
