@@ -18,8 +18,8 @@ option(TESSERA_BUILD_APPS "Build the command-line tools" ON)
 option(TESSERA_BUILD_SHARED "Also build shared libraries (libtessera.so, libtessera_scene.so)" ON)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
-set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH
-    "Folder of the shared test meshes (bunny, igea, spot, ...)")
+set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models" CACHE PATH
+    "Folder of the test meshes (bunny, igea, spot, ...): models/ of the repository")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TesseraWarnings)

@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # tessera_test(<name> SOURCES ... [LIBS ...] [LABELS ...]): one GoogleTest
 # executable, its tests registered with ctest. Label "threads" marks the tests
-# that exercise concurrency: CI runs those under ThreadSanitizer too. Tests find the shared meshes and the repo's
-# scenes through these definitions.
+# that exercise concurrency: CI runs those under ThreadSanitizer too. Tests
+# find the meshes (models/) and the repo's scenes through these definitions.
 function(tessera_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   # The ThreadSanitizer build runs only the threading tests: build only those.

@@ -20,14 +20,12 @@
 #include <tessera/scene/scene.h>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <tuple>
 
 namespace tessera::conformance {
@@ -81,21 +79,6 @@ std::vector<std::string> scene_names() {
     return names;
 }
 
-// Mesh files a scene references that do not exist (the shared models live
-// beside the repository and may be absent from a checkout).
-std::vector<fs::path> missing_mesh_files(const fs::path& scene_file) {
-    std::ifstream in(scene_file);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    std::vector<fs::path> missing;
-    if (!j.contains("objects") || !j["objects"].is_array()) return missing;
-    for (const auto& o : j["objects"]) {
-        if (!o.is_object() || !o.contains("mesh") || !o["mesh"].contains("file")) continue;
-        const fs::path p = scene_file.parent_path() / o["mesh"]["file"].get<std::string>();
-        if (!fs::exists(p)) missing.push_back(p.lexically_normal());
-    }
-    return missing;
-}
-
 // Fraction of pixels whose RGB differs from the clear color.
 double drawn_fraction(const std::vector<std::uint8_t>& img, const scene::Scene& s) {
     const glm::vec4 c = glm::clamp(s.clear_color, 0.0f, 1.0f);
@@ -145,8 +128,6 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     if (static_cast<int>(simd) > static_cast<int>(detect_simd_level()))
         GTEST_SKIP() << to_string(simd) << " is not supported by this CPU";
     const fs::path file = kSceneDir / (name + ".json");
-    for (const fs::path& m : missing_mesh_files(file))
-        GTEST_SKIP() << "model file " << m << " is missing (the shared models belong beside the repo)";
 
     const scene::Scene scene = scene::load_scene(file);
     const int w = scene.width, h = scene.height;

@@ -189,13 +189,7 @@ void draw_with_gl(const Scene& scene) {
 class FacadeVsNative : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(FacadeVsNative, IdenticalBytes) {
-    Scene scene;
-    try {
-        scene = tessera::scene::load_scene(GetParam());
-    } catch (const tessera::Error& e) {
-        if (!fs::exists(TESSERA_MODELS_DIR)) GTEST_SKIP() << "shared models missing: " << e.what();
-        throw;
-    }
+    const Scene scene = tessera::scene::load_scene(GetParam());
     for (const auto& o : scene.objects)
         if (o.state.shade_model == tessera::ShadeModel::Phong)
             GTEST_SKIP() << "per-pixel Phong shading is tessera's extension: glShadeModel has no such mode";

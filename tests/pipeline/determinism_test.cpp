@@ -7,7 +7,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,23 +24,11 @@ std::vector<std::uint8_t> render(const tessera::scene::Scene& scene, tessera::De
 
 class Determinism : public ::testing::TestWithParam<std::string> {
 protected:
-    // The scene, or nothing when it needs the shared models and they are
-    // absent (the caller then skips).
-    std::optional<tessera::scene::Scene> load() {
-        const fs::path path = fs::path(TESSERA_SCENES_DIR) / GetParam();
-        try {
-            return tessera::scene::load_scene(path);
-        } catch (const tessera::Error&) {
-            if (!fs::exists(TESSERA_MODELS_DIR)) return std::nullopt;
-            throw;
-        }
-    }
+    tessera::scene::Scene load() { return tessera::scene::load_scene(fs::path(TESSERA_SCENES_DIR) / GetParam()); }
 };
 
 TEST_P(Determinism, SameBytesForEveryThreadCountAndTileSize) {
-    const std::optional<tessera::scene::Scene> loaded = load();
-    if (!loaded) GTEST_SKIP() << "shared models missing: " << TESSERA_MODELS_DIR;
-    const tessera::scene::Scene& scene = *loaded;
+    const tessera::scene::Scene scene = load();
     const std::vector<std::uint8_t> reference = render(scene, {1, 64});
     for (int threads : {1, 2, 3})
         for (int tile : {16, 32, 64, 128}) {
@@ -51,9 +38,7 @@ TEST_P(Determinism, SameBytesForEveryThreadCountAndTileSize) {
 }
 
 TEST_P(Determinism, SimdLevelsWithinOneStep) {
-    const std::optional<tessera::scene::Scene> loaded = load();
-    if (!loaded) GTEST_SKIP() << "shared models missing: " << TESSERA_MODELS_DIR;
-    const tessera::scene::Scene& scene = *loaded;
+    const tessera::scene::Scene scene = load();
     const tessera::SimdLevel best = tessera::detect_simd_level();
     tessera::DeviceOptions o;
     o.simd = tessera::SimdLevel::Scalar;

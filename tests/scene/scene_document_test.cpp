@@ -156,8 +156,8 @@ TEST(SceneDocument, WrongTypesNameTheValue) {
                        "objects: must be an array");
 }
 
-// Every scene of the repository loads (those using the shared models only
-// when the models are there): the examples and the conformance scenes.
+// Every scene of the repository loads: the examples and the conformance
+// scenes, with the meshes and textures of models/.
 void expect_scenes_in_folder_load(const fs::path& dir) {
     if (!fs::exists(dir)) GTEST_SKIP() << "no scenes folder " << dir;
     int loaded = 0;
@@ -169,9 +169,7 @@ void expect_scenes_in_folder_load(const fs::path& dir) {
             EXPECT_FALSE(s.objects.empty());
             ++loaded;
         } catch (const SceneError& e) {
-            const std::string what = e.what();
-            if (what.find("shared/models") != std::string::npos && !fs::exists(TESSERA_MODELS_DIR)) continue;
-            ADD_FAILURE() << what;
+            ADD_FAILURE() << e.what();
         }
     }
     EXPECT_GT(loaded, 0);

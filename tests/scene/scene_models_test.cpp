@@ -1,11 +1,12 @@
-// The shared real-world meshes load with the counts and bounds of
-// /work/shared/models/README.md (skipped when the folder is absent).
+// The real meshes of models/ (TESSERA_MODELS_DIR) load with the counts and
+// bounds their sources give (models/README.md). A missing file is a failure.
 #include "scene_test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 namespace {
 
@@ -25,16 +26,15 @@ MeshData load_model(const std::string& file) {
     return mesh_of(R"({"file": ")" + file + R"("})", "", fs::path(TESSERA_MODELS_DIR));
 }
 
-class SceneModels : public ::testing::TestWithParam<Model> {
-protected:
-    void SetUp() override {
-        if (!fs::exists(fs::path(TESSERA_MODELS_DIR) / GetParam().file))
-            GTEST_SKIP() << "no " << GetParam().file << " in " << TESSERA_MODELS_DIR;
-    }
-};
+// GoogleTest names a failing case by its file.
+void PrintTo(const Model& model, std::ostream* os) { *os << model.file; }
+
+class SceneModels : public ::testing::TestWithParam<Model> {};
 
 TEST_P(SceneModels, LoadsWithTheReadmeCounts) {
     const Model& model = GetParam();
+    ASSERT_TRUE(fs::exists(fs::path(TESSERA_MODELS_DIR) / model.file))
+        << "no " << model.file << " in " << TESSERA_MODELS_DIR << " (models/ of the repository)";
     const MeshData m = load_model(model.file);
     EXPECT_EQ(m.indices.size(), 3 * model.triangles);
     EXPECT_EQ(m.normals.size(), m.positions.size());
@@ -59,16 +59,16 @@ TEST_P(SceneModels, LoadsWithTheReadmeCounts) {
 INSTANTIATE_TEST_SUITE_P(
     Readme, SceneModels,
     ::testing::Values(
-        Model{"spot_control_mesh.obj", 188, 372, {-0.586f, -0.7591f, -0.6962f}, {0.586f, 0.984f, 1.078f}, false, true},
-        Model{"spot_control_mesh_tri.obj", 188, 372, {-0.586f, -0.7591f, -0.6962f}, {0.586f, 0.984f, 1.078f}, false, true},
-        Model{"suzanne.obj", 507, 968, {-3.861f, 0.2673f, 3.252f}, {-1.127f, 2.236f, 4.955f}, true, false},
-        Model{"bunny-npm.obj", 1839, 3674, {-4.958f, -0.003149f, -3.73f}, {4.949f, 9.655f, 3.811f}, false, false},
-        Model{"spot.obj", 2930, 5856, {-0.4716f, -0.7368f, -0.6689f}, {0.4716f, 0.9536f, 1.049f}, false, true},
-        Model{"teapot.obj", 3644, 6320, {-3, 0, -2}, {3.434f, 3.15f, 2}, false, false},
-        Model{"stanford-bunny.obj", 35947, 69451, {-0.09469f, 0.03299f, -0.06187f}, {0.06101f, 0.1873f, 0.0588f}, false, false},
-        Model{"nefertiti.obj", 49971, 99938, {-119.3f, -181.3f, -247.3f}, {119.4f, 181.2f, 247.3f}, false, false},
-        // igea.obj.gz: checked against igea.ply below (the largest file, read once).
-        Model{"igea.ply", 134345, 268686, {-0.03456f, -0.04967f, -0.04954f}, {0.03456f, 0.04967f, 0.04954f}, false, false}),
+        Model{"spot_control_mesh.obj.gz", 188, 372, {-0.586f, -0.7591f, -0.6962f}, {0.586f, 0.984f, 1.078f}, false, true},
+        Model{"spot_control_mesh_tri.obj.gz", 188, 372, {-0.586f, -0.7591f, -0.6962f}, {0.586f, 0.984f, 1.078f}, false, true},
+        Model{"suzanne.obj.gz", 507, 968, {-3.861f, 0.2673f, 3.252f}, {-1.127f, 2.236f, 4.955f}, true, false},
+        Model{"bunny-npm.obj.gz", 1839, 3674, {-4.958f, -0.003149f, -3.73f}, {4.949f, 9.655f, 3.811f}, false, false},
+        Model{"spot.obj.gz", 2930, 5856, {-0.4716f, -0.7368f, -0.6689f}, {0.4716f, 0.9536f, 1.049f}, false, true},
+        Model{"teapot.obj.gz", 3644, 6320, {-3, 0, -2}, {3.434f, 3.15f, 2}, false, false},
+        Model{"stanford-bunny.obj.gz", 35947, 69451, {-0.09469f, 0.03299f, -0.06187f}, {0.06101f, 0.1873f, 0.0588f}, false, false},
+        Model{"nefertiti.obj.gz", 49971, 99938, {-119.3f, -181.3f, -247.3f}, {119.4f, 181.2f, 247.3f}, false, false},
+        // igea.obj.gz: checked against igea.ply.gz below (the largest file, read once).
+        Model{"igea.ply.gz", 134345, 268686, {-0.03456f, -0.04967f, -0.04954f}, {0.03456f, 0.04967f, 0.04954f}, false, false}),
     [](const ::testing::TestParamInfo<Model>& param_info) {
         std::string name = param_info.param.file;
         for (char& c : name)
@@ -77,20 +77,16 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(SceneModelDetails, SuzanneUsesItsNormalsAndSplitsNothing) {
-    if (!fs::exists(fs::path(TESSERA_MODELS_DIR) / "suzanne.obj")) GTEST_SKIP();
-    const MeshData m = load_model("suzanne.obj");
+    const MeshData m = load_model("suzanne.obj.gz");
     EXPECT_EQ(m.positions.size(), 507u);  // one normal per vertex in the file
 }
 
 TEST(SceneModelDetails, StanfordBunnyDropsUnusedVertices) {
-    if (!fs::exists(fs::path(TESSERA_MODELS_DIR) / "stanford-bunny.obj")) GTEST_SKIP();
-    EXPECT_EQ(load_model("stanford-bunny.obj").positions.size(), 34834u);
+    EXPECT_EQ(load_model("stanford-bunny.obj.gz").positions.size(), 34834u);
 }
 
 TEST(SceneModelDetails, IgeaObjMatchesIgeaPly) {
-    const fs::path dir = TESSERA_MODELS_DIR;
-    if (!fs::exists(dir / "igea.ply") || !fs::exists(dir / "igea.obj.gz")) GTEST_SKIP();
-    const MeshData ply = load_model("igea.ply");
+    const MeshData ply = load_model("igea.ply.gz");
     const MeshData obj = load_model("igea.obj.gz");
     EXPECT_EQ(ply.positions.size(), 134345u);
     EXPECT_EQ(obj.positions.size(), 134345u);

@@ -78,7 +78,7 @@ TEST_P(WatertightModel, FrontAndBackCountsAgreeAtEveryPixel) {
     EXPECT_GT(covered, std::size_t(kRotations) * 5000);  // the mesh fills a good part of the image
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, WatertightModel, ::testing::Values("igea.ply", "bunny-npm.obj", "spot.obj"),
+INSTANTIATE_TEST_SUITE_P(Models, WatertightModel, ::testing::Values("igea.ply.gz", "bunny-npm.obj.gz", "spot.obj.gz"),
                          [](const auto& p) {
                              std::string n = p.param;
                              return n.substr(0, n.find_first_of(".-"));
