@@ -1,4 +1,4 @@
-# API reference from the public headers: `cmake --build BUILD --target tessera_docs`
+# API reference from the public headers and docs/*.md: `cmake --build BUILD --target tessera_docs`
 # writes BUILD/docs/html/index.html (Debian's doxygen).
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
@@ -14,5 +14,6 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_MACRO_EXPANSION YES)
   set(DOXYGEN_PREDEFINED "TESSERA_API=")
   doxygen_add_docs(tessera_docs ${PROJECT_SOURCE_DIR}/engine/include/tessera
+    ${PROJECT_SOURCE_DIR}/docs/scene-format.md ${PROJECT_SOURCE_DIR}/docs/pipeline.md
     COMMENT "tessera API reference (docs/html/index.html)")
 endif()

@@ -35,7 +35,7 @@ enum class SimdLevel : std::uint8_t { Auto, Scalar, SSE4, AVX2, AVX512 };
 TESSERA_API const char* to_string(SimdLevel level);
 
 /// How colors (and other attributes) are interpolated across a triangle.
-/// PerspectiveCorrect is what pipeline.md requires; Affine (linear in window
+/// PerspectiveCorrect is what docs/pipeline.md requires; Affine (linear in window
 /// space, one division per pixel less) is a speed knob outside the spec,
 /// wrong on surfaces tilted away from the screen.
 enum class Interpolation : std::uint8_t { PerspectiveCorrect, Affine };

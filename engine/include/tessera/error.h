@@ -4,7 +4,7 @@
 /// Contract: every public call that is given invalid arguments throws
 /// tessera::Error at that call, with a message naming the argument and why it
 /// is wrong. Nothing in tessera reports errors any other way (no error codes,
-/// no global error state). The GL ES facade (issue 4) translates these into
+/// no global error state). The GL ES facade (tessera/gles1.h) translates these into
 /// glGetError codes at its boundary.
 #pragma once
 

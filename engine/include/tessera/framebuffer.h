@@ -6,7 +6,7 @@
 /// Rows are stored bottom row first (row 0 is window y = 0, as OpenGL);
 /// `stride_bytes` is the distance between rows. Color formats: RGBA8 and
 /// BGRA8 (one byte per channel, in that order in memory) and RGBA32F (four
-/// floats). The pipeline computes 8-bit colors (pipeline.md 6): an RGBA32F
+/// floats). The pipeline computes 8-bit colors (docs/pipeline.md 6): an RGBA32F
 /// target receives exactly the 8-bit values divided by 255, and blending
 /// reads it back as 8-bit values. Depth is 32-bit float, or absent (then the
 /// depth test always passes and nothing is written, as in GL without a
@@ -54,7 +54,7 @@ public:
     const float* depth() const { return depth_; }
 
     /// Copy of the color buffer as tightly packed RGBA8 (converted from the
-    /// format), TOP row first (the order image files use).
+    /// format), TOP row first (the order image files use). RGB is not premultiplied by alpha.
     std::vector<std::uint8_t> read_rgba8_top_down() const;
 
 private:

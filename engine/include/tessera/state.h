@@ -1,8 +1,8 @@
 /// @file
 /// tessera: the fixed-function pipeline state of one draw.
 ///
-/// Every field mirrors a key of the scene format (../shared/spec/scene-format.md)
-/// and has the meaning given in ../shared/spec/pipeline.md. Defaults are the
+/// Every field mirrors a key of the scene format (docs/scene-format.md, installed
+/// in share/doc/tessera) and has the meaning given in docs/pipeline.md. Defaults are the
 /// defaults of the scene format (which are OpenGL ES 1.1's).
 ///
 /// Coordinate conventions: matrices are column-major glm::mat4 (OpenGL).
@@ -134,7 +134,7 @@ struct DrawState {
     AlphaTest alpha_test{};
     Scissor scissor{};
 
-    /// Points and lines (pipeline.md, scene-format.md): finite, in [1, 64]
+    /// Points and lines (docs/pipeline.md section 4): finite, in [1, 64]
     /// pixels, rounded to whole pixels when drawn.
     float point_size = 1.0f, line_width = 1.0f;
 };

@@ -1,6 +1,6 @@
 /// @file
 /// tessera: 2D textures and how a draw samples them (OpenGL ES 1.1, one
-/// texture unit; ../shared/spec/scene-format.md, "texture").
+/// texture unit; docs/scene-format.md, "texture"; docs/pipeline.md section 6).
 ///
 /// A Texture owns an RGBA8 mip chain. Texel rows are stored bottom row
 /// first: row 0 is texture coordinate t = 0, as glTexImage2D takes them (an

@@ -1,5 +1,5 @@
 /// @file
-/// tessera::scene: the `tessera-scene/1` loader (../shared/spec/scene-format.md).
+/// tessera::scene: the `tessera-scene/1` loader (docs/scene-format.md).
 ///
 /// A separate library (target tessera::scene): an embedder that draws its own
 /// geometry links only tessera::engine and never JSON or mesh parsing.
@@ -81,7 +81,7 @@ struct Object {
     /// Complete per-draw state: model/view/projection, materials, the scene's
     /// lights already in eye space, light model, every per-object key.
     DrawState state;
-    /// Keys of the "points, lines, textures, fog" section (issue 6); point_size
+    /// The keys texture, alpha_test, fog and scissor (docs/scene-format.md); point_size
     /// and line_width are in `state`.
     std::optional<TextureDesc> texture;
     std::optional<AlphaTestDesc> alpha_test;
