@@ -20,6 +20,11 @@ option(TESSERA_WERROR "Treat warnings as errors" OFF)
 set(TESSERA_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 set(TESSERA_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models" CACHE PATH
     "Folder of the test meshes (bunny, igea, spot, ...): models/ of the repository")
+# Build folders configured before the repository carried models/ cached the
+# old default, a folder beside the clone: move them to models/.
+if(TESSERA_MODELS_DIR STREQUAL "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models")
+  set_property(CACHE TESSERA_MODELS_DIR PROPERTY VALUE "${CMAKE_CURRENT_SOURCE_DIR}/models")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TesseraWarnings)
