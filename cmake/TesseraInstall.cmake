@@ -34,6 +34,7 @@ tessera_install_component(scene TARGETS ${scene_targets} REQUIRES engine
 tessera_install_component(gles1 TARGETS ${gles1_targets} REQUIRES engine)
 tessera_install_package()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/tessera DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/docs/scene-format.md ${PROJECT_SOURCE_DIR}/docs/pipeline.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera.pc.in ${PROJECT_BINARY_DIR}/tessera.pc @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/tessera_scene.pc.in ${PROJECT_BINARY_DIR}/tessera_scene.pc @ONLY)

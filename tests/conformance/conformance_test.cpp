@@ -13,20 +13,19 @@
 // pixel differs by more than 8/255, or with TESSERA_CONFORMANCE_VERBOSE=1,
 // it prints the worst pixels with both colors and both depths.
 #include "image_compare.h"
+#include "image_io.h"
 #include "osmesa_oracle.h"
 
 #include <tessera/tessera.h>
 #include <tessera/scene/scene.h>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <tuple>
 
 namespace tessera::conformance {
@@ -80,21 +79,6 @@ std::vector<std::string> scene_names() {
     return names;
 }
 
-// Mesh files a scene references that do not exist (the shared models live
-// beside the repository and may be absent from a checkout).
-std::vector<fs::path> missing_mesh_files(const fs::path& scene_file) {
-    std::ifstream in(scene_file);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    std::vector<fs::path> missing;
-    if (!j.contains("objects") || !j["objects"].is_array()) return missing;
-    for (const auto& o : j["objects"]) {
-        if (!o.is_object() || !o.contains("mesh") || !o["mesh"].contains("file")) continue;
-        const fs::path p = scene_file.parent_path() / o["mesh"]["file"].get<std::string>();
-        if (!fs::exists(p)) missing.push_back(p.lexically_normal());
-    }
-    return missing;
-}
-
 // Fraction of pixels whose RGB differs from the clear color.
 double drawn_fraction(const std::vector<std::uint8_t>& img, const scene::Scene& s) {
     const glm::vec4 c = glm::clamp(s.clear_color, 0.0f, 1.0f);
@@ -144,8 +128,6 @@ TEST_P(Conformance, MatchesLlvmpipe) {
     if (static_cast<int>(simd) > static_cast<int>(detect_simd_level()))
         GTEST_SKIP() << to_string(simd) << " is not supported by this CPU";
     const fs::path file = kSceneDir / (name + ".json");
-    for (const fs::path& m : missing_mesh_files(file))
-        GTEST_SKIP() << "model file " << m << " is missing (the shared models belong beside the repo)";
 
     const scene::Scene scene = scene::load_scene(file);
     const int w = scene.width, h = scene.height;
@@ -184,8 +166,8 @@ TEST_P(Conformance, MatchesLlvmpipe) {
         const fs::path out = TESSERA_CONFORMANCE_OUT_DIR;
         fs::create_directories(out);
         const std::string stem = name + "." + to_string(simd);
-        write_rgba8(out / (stem + ".tessera.png"), ours, w, h);
-        write_rgba8(out / (name + ".llvmpipe.png"), ref, w, h);
+        apps::write_rgba8((out / (stem + ".tessera.png")).string(), w, h, ours);
+        apps::write_rgba8((out / (name + ".llvmpipe.png")).string(), w, h, ref);
         write_diff_image(out / (stem + ".diff.png"), ours, ref, w, h);
         std::printf("images written to %s/%s.{tessera,diff}.png and %s.llvmpipe.png\n", out.c_str(), stem.c_str(),
                     name.c_str());
