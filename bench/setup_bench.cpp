@@ -1,5 +1,5 @@
 // Triangle setup + binning throughput (triangles/s), through the internal
-// FrameBins API on one thread: begin_frame, setup_chunk over chunks of 2048
+// FrameBins API on one thread: begin_batch, setup_chunk over chunks of 2048
 // triangles (the frame processor's granularity) and finish_binning, after
 // window_vertices (the per-vertex outcodes and window positions); no
 // rasterization. Shaded vertices are made directly in clip space.
@@ -111,7 +111,7 @@ void BM_Setup(benchmark::State& state, Soup (*make)()) {
     auto frame = [&] {
         stats = FrameStats{};
         window_vertices(window_params, 0, verts.count, verts);
-        bins.begin_frame(detail::TargetInfo{kWidth, kHeight, 64});
+        bins.begin_batch(detail::TargetInfo{kWidth, kHeight, 64});
         test::setup_in_chunks(bins, draw, verts, kChunk, stats);
         bins.finish_binning();
         benchmark::DoNotOptimize(bins.tile_load(0));

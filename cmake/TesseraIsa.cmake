@@ -1,6 +1,8 @@
 # One source, compiled once per instruction set, each copy in its own
 # namespace (tessera::detail::isa_scalar / isa_sse4 / isa_avx2 / isa_avx512), chosen at
-# run time through a function table (see engine/src/core/kernels.h).
+# run time by each stage's dispatcher from the device's SimdLevel (e.g.
+# select_draw_triangles in engine/src/raster/raster_kernels.cpp; the copies
+# are declared through TESSERA_FOR_EACH_ISA of engine/src/core/isa.h).
 # Files named *.isa.cpp are compiled this way.
 set(TESSERA_ISAS scalar sse4 avx2 avx512)
 set(TESSERA_ISA_FLAGS_scalar "")

@@ -89,7 +89,7 @@ TEST(Determinism, ParallelSetupAndTilesGiveIdenticalBytes) {
     const Image ref = render_scene(scene, {});
     Framebuffer fb(kW, kH);
     detail::FrameBins bins;
-    bins.begin_frame(detail::TargetInfo{kW, kH, 32});
+    bins.begin_batch(detail::TargetInfo{kW, kH, 32});
     std::vector<detail::ShadedVertices> views;
     std::vector<std::size_t> firsts;
     constexpr std::size_t kChunk = 64;

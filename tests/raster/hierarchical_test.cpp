@@ -54,7 +54,9 @@ struct Image {
     std::vector<std::uint8_t> color;
     std::vector<float> depth;
     std::uint64_t pixels = 0;
+    std::uint64_t blocks_rejected = 0;  // FrameStats::blocks_depth_rejected
     bool operator==(const Image&) const = default;
+    bool same_pixels(const Image& o) const { return color == o.color && depth == o.depth && pixels == o.pixels; }
 };
 
 Image draw(Scene& sc, const RenderOptions& o, bool prefill) {
@@ -73,11 +75,14 @@ Image draw(Scene& sc, const RenderOptions& o, bool prefill) {
     im.color = bytes(fb);
     im.depth.assign(fb.depth(), fb.depth() + kW * kH);
     im.pixels = st.pixels_shaded;
+    im.blocks_rejected = st.blocks_depth_rejected;
     return im;
 }
 
-// Without a clear the kernels know no bound of the stored depth, so early
-// rejection never fires: the same image proves it rejected only hidden blocks.
+// Early rejection on (the bounds starting from the clear, or unknown when
+// the same values were written without telling the kernels) gives the image
+// of rejection off: it skipped only hidden blocks. The counter shows that it
+// did skip some.
 TEST(Hierarchical, EarlyDepthRejectionChangesNoPixel) {
     for (unsigned seed = 1; seed <= 6; ++seed)
         for (int tile : {16, 64}) {
@@ -86,12 +91,39 @@ TEST(Hierarchical, EarlyDepthRejectionChangesNoPixel) {
             o.tile_size = tile;
             o.clear.depth = seed % 2 ? 1.0f : 0.6f;
             const Image with_clear = draw(sc, o, false), prefilled = draw(sc, o, true);
-            EXPECT_TRUE(with_clear == prefilled) << "seed " << seed << " tile " << tile;
+            RenderOptions off = o;
+            off.early_depth_rejection = false;
+            const Image without = draw(sc, off, false);
+            EXPECT_TRUE(with_clear.same_pixels(without)) << "seed " << seed << " tile " << tile;
+            EXPECT_TRUE(prefilled.same_pixels(without)) << "seed " << seed << " tile " << tile;
+            EXPECT_GT(with_clear.blocks_rejected, 0u) << "seed " << seed << " tile " << tile;
+            EXPECT_EQ(without.blocks_rejected, 0u) << "seed " << seed << " tile " << tile;
         }
 }
 
+// 8x8 blocks of the kW x kH framebuffer whose 64 pixel centers all lie
+// inside it and clearly (0.01 pixel, beyond snapping) on one side of the
+// diagonal from (0, 0) to (kW, kH) that splits a full-screen quad in two.
+int blocks_inside_one_half() {
+    int n = 0;
+    for (int by = 0; by + 8 <= kH; by += 8)
+        for (int bx = 0; bx + 8 <= kW; bx += 8) {
+            int above = 0, below = 0;
+            for (int y = by; y < by + 8; ++y)
+                for (int x = bx; x < bx + 8; ++x) {
+                    const double d = (y + 0.5) - (x + 0.5) * double(kH) / double(kW);
+                    above += d > 0.01;
+                    below += d < -0.01;
+                }
+            n += above == 64 || below == 64;
+        }
+    return n;
+}
+
 // Layers drawn back to front, then a near layer and more hidden ones: the
-// hidden layers must not touch a pixel.
+// hidden layers must not touch a pixel, and early depth rejection skips
+// them in every block the near layer filled whole (one of its two
+// triangles covers all 64 pixels), and nowhere else.
 TEST(Hierarchical, OccludedLayersLeaveThePixels) {
     VertexSoup layers[4];
     const float z[4] = {0.8f, 0.2f, 0.5f, 0.3f};
@@ -107,9 +139,12 @@ TEST(Hierarchical, OccludedLayersLeaveThePixels) {
         RenderOptions o;
         o.tile_size = tile;
         const FrameStats st = render(fb, d, o);
-        EXPECT_EQ(st.pixels_shaded, std::uint64_t(2 * kW * kH));
+        EXPECT_EQ(st.pixels_shaded, std::uint64_t(2 * kW * kH));  // what any depth test gives
         EXPECT_EQ(pixel(fb, 77, 45), (Rgba{64, 255, 0, 255}));
         EXPECT_FLOAT_EQ(fb.depth()[45 * kW + 77], 0.2f);
+        constexpr int kWholeBlocks = (kW / 8) * (kH / 8);  // inside the framebuffer
+        EXPECT_GE(st.blocks_depth_rejected, std::uint64_t(2 * blocks_inside_one_half())) << "tile " << tile;
+        EXPECT_LE(st.blocks_depth_rejected, std::uint64_t(2 * kWholeBlocks)) << "tile " << tile;
     }
 }
 
@@ -123,7 +158,7 @@ TEST(Hierarchical, SpecializedKernelsEqualTheGenericKernel) {
             const Image fast = draw(sc, o, false);
             o.generic_kernels = true;
             const Image generic = draw(sc, o, false);
-            EXPECT_TRUE(fast == generic) << "seed " << seed << " level " << int(level);
+            EXPECT_TRUE(fast == generic) << "seed " << seed << " level " << int(level);  // blocks_rejected too
         }
 }
 

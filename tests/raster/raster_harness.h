@@ -39,6 +39,7 @@ struct RenderOptions {
     std::size_t chunk_triangles = 5;  // small, to exercise many chunks
     bool reverse_tiles = false;
     bool generic_kernels = false;  // DeviceOptions::generic_kernels
+    bool early_depth_rejection = true;  // false: the kernels skip no 8x8 block
     // Precompute outcodes and window positions per vertex (window_vertices.h),
     // as the Device does; false: setup computes them per triangle.
     bool window_vertices = true;
@@ -50,7 +51,7 @@ struct RenderOptions {
 
 inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const RenderOptions& o = {}) {
     detail::FrameBins bins;
-    bins.begin_frame(detail::TargetInfo{fb.width(), fb.height(), o.tile_size, o.level, o.triangle_batches});
+    bins.begin_batch(detail::TargetInfo{fb.width(), fb.height(), o.tile_size, o.level, o.triangle_batches});
     FrameStats stats;
     std::vector<detail::ShadedVertices> views;
     views.reserve(draws.size());
@@ -75,7 +76,7 @@ inline FrameStats render(Framebuffer& fb, std::vector<TestDraw>& draws, const Re
     const int tiles = bins.tiles_x() * bins.tiles_y();
     for (int i = 0; i < tiles; ++i)
         detail::rasterize_tile(bins, o.reverse_tiles ? tiles - 1 - i : i, o.clear, fb, o.level, stats,
-                               o.generic_kernels);
+                               o.generic_kernels, nullptr, o.early_depth_rejection);
     return stats;
 }
 

@@ -153,7 +153,7 @@ struct ChunkCounts {
 };
 ChunkCounts set_up_in_one_chunk(const SetupInput& in, bool batched) {
     detail::FrameBins bins;
-    bins.begin_frame(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched});
+    bins.begin_batch(detail::TargetInfo{kW, kH, 64, SimdLevel::Auto, batched});
     const std::size_t first = bins.add_chunks(1);
     FrameStats stats;
     bins.setup_chunk(first, in.draw, in.verts, 0, detail::primitive_count(in.draw.primitives), stats);

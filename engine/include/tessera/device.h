@@ -109,6 +109,11 @@ struct FrameStats {
     std::uint64_t triangles_rejected = 0; ///< entirely outside a plane (part of triangles_clipped)
     std::uint64_t triangles_drawn = 0;    ///< set up and binned
     std::uint64_t pixels_shaded = 0;      ///< fragments that passed coverage and depth
+    /// (triangle, 8x8 pixel block) pairs skipped whole by early depth
+    /// rejection: no pixel could pass the depth test (Less or LEqual), the
+    /// triangle's nearest depth in the block being behind a bound of the
+    /// stored depth (from the clear, or from blocks written whole).
+    std::uint64_t blocks_depth_rejected = 0;
     std::uint64_t draws_rejected = 0;     ///< whole draws skipped: bounding box outside the frustum or the scissor
     std::uint64_t batches = 0;            ///< batches the frame was binned in (DeviceOptions::bin_budget_bytes)
     std::uint64_t batch_bin_bytes_max = 0;  ///< bytes of bins of the largest batch

@@ -82,7 +82,7 @@ void group_by_tile(BinChunk& ch, std::size_t tiles) {
 FrameBins::FrameBins() : impl_(std::make_unique<Impl>()) {}
 FrameBins::~FrameBins() = default;
 
-void FrameBins::begin_frame(const TargetInfo& target) {
+void FrameBins::begin_batch(const TargetInfo& target) {
     Impl& im = *impl_;
     im.target = target;
     im.batch_kernels = triangle_batch_kernels_for(target.setup_level == SimdLevel::Auto ? detect_simd_level()
@@ -265,7 +265,6 @@ void FrameBins::finish_binning() const {
     if (!impl_->finalized.load(std::memory_order_acquire)) impl_->finalize();
 }
 
-const TargetInfo& FrameBins::target() const { return impl_->target; }
 int FrameBins::tiles_x() const { return impl_->tiles_x; }
 int FrameBins::tiles_y() const { return impl_->tiles_y; }
 

@@ -68,9 +68,9 @@ public:
     FrameBins(const FrameBins&) = delete;
     FrameBins& operator=(const FrameBins&) = delete;
 
-    // Starts a frame or a batch of one (empty bins); keeps the memory of
-    // earlier ones for reuse.
-    void begin_frame(const TargetInfo& target);
+    // Starts a batch (empty bins; a frame is one batch or more); keeps the
+    // memory of earlier batches for reuse.
+    void begin_batch(const TargetInfo& target);
 
     // Appends n empty chunks and returns the index of the first. Called by
     // the frontend thread only, between parallel setup phases.
@@ -93,7 +93,6 @@ public:
     // No setup_chunk() may follow it within the frame.
     void finish_binning() const;
 
-    const TargetInfo& target() const;
     int tiles_x() const;
     int tiles_y() const;
     // Number of binned triangles in a tile (for scheduling heavy tiles first).
@@ -121,7 +120,7 @@ inline std::size_t block_zmax_per_tile(int tile_size) { return std::size_t(tile_
 
 // Draws every triangle binned for `tile` into `fb` (clearing the tile first
 // if asked). Tiles may be rasterized concurrently (they touch disjoint
-// pixels). Adds pixels_shaded to stats. `level` selects the kernels;
+// pixels). Adds pixels_shaded and blocks_depth_rejected to stats. `level` selects the kernels;
 // generic_kernels forces the unspecialized one (DeviceOptions).
 // block_zmax: the tile's block bounds (block_zmax_per_tile floats) carried
 // from batch to batch of a frame, filled by the caller with
@@ -129,8 +128,10 @@ inline std::size_t block_zmax_per_tile(int tile_size) { return std::size_t(tile_
 // changes only through the kernels, which keep the bounds, so a later batch
 // starts from what the previous one left. Null: a local array starting at
 // initial_block_zmax(clear) (one batch per frame).
+// early_depth_rejection false: no block is skipped (block_zmax unused), for
+// tests that check the skipping changes no pixel.
 void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb,
                     SimdLevel level, FrameStats& stats, bool generic_kernels = false,
-                    float* block_zmax = nullptr);
+                    float* block_zmax = nullptr, bool early_depth_rejection = true);
 
 }  // namespace tessera::detail

@@ -46,12 +46,6 @@ public:
         offset_ = 0;
     }
 
-    std::size_t reserved_bytes() const {
-        std::size_t total = 0;
-        for (const Block& b : blocks_) total += b.size;
-        return total;
-    }
-
 private:
     struct Deleter {
         void operator()(std::uint8_t* p) const { ::operator delete[](p, std::align_val_t(kAlign)); }

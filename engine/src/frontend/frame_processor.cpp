@@ -119,6 +119,7 @@ void add(FrameStats& into, const FrameStats& s) {
     into.triangles_rejected += s.triangles_rejected;
     into.triangles_drawn += s.triangles_drawn;
     into.pixels_shaded += s.pixels_shaded;
+    into.blocks_depth_rejected += s.blocks_depth_rejected;
 }
 
 }  // namespace
@@ -290,7 +291,7 @@ void FrameProcessor::shade_new_draws(FrameWork& fw, std::size_t chunk_begin, std
 
 void FrameProcessor::prepare_batch(FrameWork& fw, int slot) {
     FrameBins& bins = bins_[slot];
-    bins.begin_frame(fw.target_info);
+    bins.begin_batch(fw.target_info);
     // A draw carried over from the previous batch keeps its vertices; every
     // other draw in the other arena has all its chunks set up already.
     int fresh = 0;

@@ -47,7 +47,8 @@ private:
     void rasterize_batch(FrameWork& fw, int slot, bool first);
 
     // Per-thread counters (one cache line each, indexed by the arena slot),
-    // kept across frames: tbb::enumerable_thread_specific allocated per frame.
+    // kept across frames so that a frame allocates none (a
+    // tbb::enumerable_thread_specific would allocate its copies every frame).
     struct alignas(64) StatsSlot {
         FrameStats stats;
     };

@@ -113,9 +113,21 @@ struct TileTarget {
     int block_zmax_stride = 0;
 };
 
+// What a kernel did: the fragments it wrote (FrameStats::pixels_shaded) and
+// the 8x8 blocks of triangles it skipped by early depth rejection
+// (FrameStats::blocks_depth_rejected).
+struct RasterCounts {
+    std::uint64_t pixels = 0;
+    std::uint64_t blocks_rejected = 0;
+    RasterCounts& operator+=(const RasterCounts& o) {
+        pixels += o.pixels;
+        blocks_rejected += o.blocks_rejected;
+        return *this;
+    }
+};
+
 // Draws the records named by entries[0, count), in order.
-// Returns the number of fragments written (pixels_shaded).
-using DrawTrianglesFn = std::uint64_t (*)(const ChunkRecords& records, const std::uint64_t* entries,
+using DrawTrianglesFn = RasterCounts (*)(const ChunkRecords& records, const std::uint64_t* entries,
                                           std::size_t count, const PixelState& ps, const TileTarget& target);
 
 #define TESSERA_DECLARE_RASTER_KERNELS(ns) \

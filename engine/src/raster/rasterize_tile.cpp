@@ -30,7 +30,7 @@ void clear_tile(const ClearState& clear, const TileTarget& tt) {
 }  // namespace
 
 void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Framebuffer& fb, SimdLevel level,
-                    FrameStats& stats, bool generic_kernels, float* block_zmax) {
+                    FrameStats& stats, bool generic_kernels, float* block_zmax, bool early_depth_rejection) {
     bins.finish_binning();
     const FrameBins::Impl& im = bins.impl();
     const int size = 1 << im.tile_shift;
@@ -49,7 +49,7 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
     // carried over from earlier batches, or fresh ones.
     constexpr int kBlocksPerRow = kMaxTileSize / int(kBlockSize);
     float local_zmax[kBlocksPerRow * kBlocksPerRow];
-    if (tt.depth) {
+    if (tt.depth && early_depth_rejection) {
         const int bw = (tt.x1 - tt.x0 + int(kBlockSize) - 1) / int(kBlockSize);
         const int bh = (tt.y1 - tt.y0 + int(kBlockSize) - 1) / int(kBlockSize);
         if (!block_zmax) {
@@ -60,7 +60,7 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
         tt.block_zmax_stride = bw;
     }
 
-    std::uint64_t written = 0;
+    RasterCounts counts;
     const std::size_t t = static_cast<std::size_t>(tile);
     const DrawSetup* last_draw = nullptr;
     DrawTrianglesFn draw = nullptr;
@@ -74,9 +74,10 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
             draw = select_draw_triangles(level, ps, generic_kernels);
         }
         const ChunkRecords records{chunk.records.data(), chunk.blocks.data(), chunk.varying_planes.data()};
-        written += draw(records, chunk.entries.data() + run.begin, run.end - run.begin, ps, tt);
+        counts += draw(records, chunk.entries.data() + run.begin, run.end - run.begin, ps, tt);
     }
-    stats.pixels_shaded += written;
+    stats.pixels_shaded += counts.pixels;
+    stats.blocks_depth_rejected += counts.blocks_rejected;
 }
 
 }  // namespace tessera::detail

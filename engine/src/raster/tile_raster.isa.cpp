@@ -163,27 +163,27 @@ inline void update_zmax(CompareFunc f, bool write, bool all_written, float hi, f
 // A triangle whose coverage and planes setup already decided (BlockRecord):
 // one block, no edge test. Its block lies in the tile that it is binned to.
 template <KernelVariant V>
-std::uint64_t draw_block_record(const BlockRecord& b, const PixelState& ps, const TileTarget& tt) {
+RasterCounts draw_block_record(const BlockRecord& b, const PixelState& ps, const TileTarget& tt) {
     using S = State<V>;
     const int bx = b.bx, by = b.by;
-    if (bx < tt.x0 || bx >= tt.x1 || by < tt.y0 || by >= tt.y1) return 0;
+    if (bx < tt.x0 || bx >= tt.x1 || by < tt.y0 || by >= tt.y1) return {};
     float* zmax = S::depth_test(ps) && tt.block_zmax
                       ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
                       : nullptr;
-    if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
+    if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return {.pixels = 0, .blocks_rejected = 1};
     static constexpr BlockVaryings kNone{};  // draws with varyings (Phong too) make no BlockRecords
     const std::uint64_t n = shade_block_any<V>(b.planes, kNone, ps, tt, bx, by, b.mask);
     if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, b.z_hi, *zmax);
-    return n;
+    return {.pixels = n, .blocks_rejected = 0};
 }
 
 template <KernelVariant V>
-std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, const PixelState& ps,
-                            const TileTarget& tt) {
+RasterCounts draw_triangle(const TriangleRecord& t, const AttributePlane* vp, const PixelState& ps,
+                           const TileTarget& tt) {
     using S = State<V>;
     const int x0 = t.x0 > tt.x0 ? t.x0 : tt.x0, x1 = t.x1 < tt.x1 ? t.x1 : tt.x1;
     const int y0 = t.y0 > tt.y0 ? t.y0 : tt.y0, y1 = t.y1 < tt.y1 ? t.y1 : tt.y1;
-    if (x0 >= x1 || y0 >= y1) return 0;
+    if (x0 >= x1 || y0 >= y1) return {};
     const int bx0 = x0 & ~(kB - 1), by0 = y0 & ~(kB - 1);
     const bool small = (t.flags & kTriangleSmallEdges) != 0;
     const bool depth_test = S::depth_test(ps);
@@ -208,7 +208,7 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, c
         if (edge_at(e, mx * kSubpixelOne, my * kSubpixelOne) < 0) box_straddles |= 1u << i;
     }
 
-    std::uint64_t written = 0;
+    RasterCounts counts;
     for (int by = by0; by < y1; by += kB) {
         std::int64_t e0[3] = {row_start[0], row_start[1], row_start[2]};
         const int r0 = y0 > by ? y0 - by : 0, r1 = y1 - by < kB ? y1 - by : kB;
@@ -241,13 +241,14 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, c
                         const double z_at = plane_value(t.z, double(bx) - t.origin_x, double(by) - t.origin_y);
                         zb = block_depth_bounds(t.z, z_at, std::abs(double(bp.v[BlockPlanes::kZ]) - z_at));
                         if (block_occluded(depth_func, zb.lo, *zmax)) {
+                            ++counts.blocks_rejected;
                             for (int i = 0; i < 3; ++i) e0[i] += step_x[i] * kB;
                             continue;
                         }
                     }
                     const std::uint64_t n =
                         shade_block_any<V>(bp, bvary, ps, tt, bx, by, mask, (t.flags & kTriangleBackFace) != 0);
-                    written += n;
+                    counts.pixels += n;
                     if (zmax) update_zmax(depth_func, S::depth_write(ps), n == 64, zb.hi, *zmax);
                 }
             }
@@ -255,26 +256,26 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, c
         }
         for (int i = 0; i < 3; ++i) row_start[i] += step_y[i] * kB;
     }
-    return written;
+    return counts;
 }
 
 template <KernelVariant V>
-std::uint64_t draw_triangles(const ChunkRecords& records, const std::uint64_t* entries, std::size_t count,
-                             const PixelState& ps, const TileTarget& tt) {
+RasterCounts draw_triangles(const ChunkRecords& records, const std::uint64_t* entries, std::size_t count,
+                            const PixelState& ps, const TileTarget& tt) {
     using S = State<V>;
-    std::uint64_t written = 0;
+    RasterCounts counts;
     for (std::size_t i = 0; i < count; ++i) {
         const std::uint32_t index = std::uint32_t(entries[i]);
         if (index & kBlockRecordIndex)
-            written += draw_block_record<V>(records.blocks[index & ~kBlockRecordIndex], ps, tt);
+            counts += draw_block_record<V>(records.blocks[index & ~kBlockRecordIndex], ps, tt);
         else
-            written += draw_triangle<V>(records.triangles[index],
-                                        S::varyings(ps) ? records.varying_planes + std::size_t(index) *
-                                                                                  std::size_t(ps.varying_count)
-                                                        : nullptr,
-                                        ps, tt);
+            counts += draw_triangle<V>(records.triangles[index],
+                                       S::varyings(ps) ? records.varying_planes + std::size_t(index) *
+                                                                                 std::size_t(ps.varying_count)
+                                                       : nullptr,
+                                       ps, tt);
     }
-    return written;
+    return counts;
 }
 
 // The per-pixel stages (texture, fog, alpha test): only with run-time
