@@ -151,21 +151,21 @@ void Context::light_model(GLenum pname, const GLfloat* p, int count) {
 namespace {
 
 // GL ES 1.1: a size <= 0 is GL_INVALID_VALUE; others are clamped to the
-// supported range (tessera's 1 to 64 pixels, the range DrawState accepts).
-bool clamp_size(GLfloat size, float& out) {
+// supported range (the range DrawState accepts, tessera/state.h).
+bool clamp_size(GLfloat size, float min, float max, float& out) {
     if (!(size > 0.0f)) return false;
-    out = std::clamp(size, 1.0f, 64.0f);
+    out = std::clamp(size, min, max);
     return true;
 }
 
 }  // namespace
 
 void Context::point_size(GLfloat size) {
-    if (!clamp_size(size, point_size_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(size, kMinPointSize, kMaxPointSize, point_size_)) set_error(GL_INVALID_VALUE);
 }
 
 void Context::line_width(GLfloat width) {
-    if (!clamp_size(width, line_width_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(width, kMinLineWidth, kMaxLineWidth, line_width_)) set_error(GL_INVALID_VALUE);
 }
 
 void Context::shade_model(GLenum mode) {

@@ -136,7 +136,7 @@ private:
     Fog fog_{};              // fog_.enabled is GL_FOG
     AlphaTest alpha_test_{};  // alpha_test_.enabled is GL_ALPHA_TEST
     Scissor scissor_{};       // scissor_.enabled is GL_SCISSOR_TEST; box set in the constructor
-    float point_size_ = 1.0f, line_width_ = 1.0f;  // already clamped to [1, 64]
+    float point_size_ = 1.0f, line_width_ = 1.0f;  // already clamped to [kMin..., kMax...] (state.h)
     BlendMode blend_mode_ = BlendMode::None;  // what glBlendFunc chose; applies when GL_BLEND is on
     glm::vec4 clear_color_{0.0f};
     float clear_depth_ = 1.0f;

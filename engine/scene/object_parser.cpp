@@ -211,8 +211,10 @@ Object parse_object(const Value& v, const SceneState& scene, MeshContext& meshes
     s.blend = get_enum<BlendMode>(o, "blend", {{"none", BlendMode::None}, {"alpha", BlendMode::Alpha}, {"add", BlendMode::Add}},
                                   s.blend);
 
-    if (auto p = o.find("point_size")) obj.state.point_size = static_cast<float>(as_number_in(*p, 1, 64));
-    if (auto w = o.find("line_width")) obj.state.line_width = static_cast<float>(as_number_in(*w, 1, 64));
+    if (auto p = o.find("point_size"))
+        obj.state.point_size = static_cast<float>(as_number_in(*p, kMinPointSize, kMaxPointSize));
+    if (auto w = o.find("line_width"))
+        obj.state.line_width = static_cast<float>(as_number_in(*w, kMinLineWidth, kMaxLineWidth));
     if (auto t = o.find("texture")) obj.texture = parse_texture(*t, meshes.base_dir);
     if (auto a = o.find("alpha_test")) obj.alpha_test = parse_alpha_test(*a);
     if (auto f = o.find("fog")) obj.fog = parse_fog(*f);

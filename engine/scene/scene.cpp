@@ -6,6 +6,7 @@
 #include "mesh_spec.h"
 #include "object_parser.h"
 
+#include <tessera/framebuffer.h>
 #include <tessera/scene/scene.h>
 
 #include <fstream>
@@ -27,8 +28,8 @@ Scene parse_document(std::string_view text, const std::filesystem::path& base_di
         fail(format.path, "must be \"tessera-scene/1\"");
 
     Scene scene;
-    scene.width = static_cast<int>(as_integer_in(top.require("width"), 1, 16384));
-    scene.height = static_cast<int>(as_integer_in(top.require("height"), 1, 16384));
+    scene.width = static_cast<int>(as_integer_in(top.require("width"), 1, Framebuffer::kMaxSize));
+    scene.height = static_cast<int>(as_integer_in(top.require("height"), 1, Framebuffer::kMaxSize));
     if (auto clear = top.find("clear")) {
         const ObjectReader c(*clear, {"color", "depth"});
         scene.clear_color = glm::clamp(c.get_color("color", scene.clear_color), glm::vec4(0.0f), glm::vec4(1.0f));

@@ -29,8 +29,12 @@ TESSERA_API std::size_t bytes_per_pixel(PixelFormat format);
 
 class TESSERA_API Framebuffer {
 public:
+    /// Largest width and height (the snapped coordinates of raster_limits.h
+    /// are proven not to overflow up to it).
+    static constexpr int kMaxSize = 16384;
+
     /// Owned storage: width x height color (and depth, if with_depth).
-    /// Throws tessera::Error if width or height is outside 1..16384.
+    /// Throws tessera::Error if width or height is outside 1..kMaxSize.
     Framebuffer(int width, int height, bool with_depth = true, PixelFormat format = PixelFormat::RGBA8);
 
     /// Borrowed storage. `color` must hold height rows of stride_bytes each

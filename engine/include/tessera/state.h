@@ -20,8 +20,12 @@
 
 namespace tessera {
 
+/// Limits of DrawState (and of the scene format and the GL facade).
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxClipPlanes = 6;
+/// Point sizes and line widths in pixels (DrawState::point_size, line_width).
+inline constexpr float kMinPointSize = 1.0f, kMaxPointSize = 64.0f;
+inline constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 64.0f;
 
 struct Material {
     glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
@@ -134,8 +138,9 @@ struct DrawState {
     AlphaTest alpha_test{};
     Scissor scissor{};
 
-    /// Points and lines (pipeline.md, scene-format.md): finite, in [1, 64]
-    /// pixels, rounded to whole pixels when drawn.
+    /// Points and lines (pipeline.md, scene-format.md): finite, in
+    /// [kMinPointSize, kMaxPointSize] and [kMinLineWidth, kMaxLineWidth]
+    /// pixels (1 to 64), rounded to whole pixels when drawn.
     float point_size = 1.0f, line_width = 1.0f;
 };
 

@@ -9,12 +9,11 @@
 namespace tessera {
 
 namespace {
-constexpr int kMaxDimension = 16384;
-
 void check_size(int width, int height) {
-    if (width < 1 || width > kMaxDimension || height < 1 || height > kMaxDimension)
+    constexpr int kMax = Framebuffer::kMaxSize;
+    if (width < 1 || width > kMax || height < 1 || height > kMax)
         throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                    ": width and height must be in 1.." + std::to_string(kMaxDimension));
+                    ": width and height must be in 1.." + std::to_string(kMax));
 }
 }  // namespace
 

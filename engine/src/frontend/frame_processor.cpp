@@ -99,8 +99,8 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.fog.color = glm::clamp(s.fog.color, 0.0f, 1.0f);
     d.alpha_test = s.alpha_test;
     d.scissor = s.scissor;
-    d.point_size = whole_pixels(s.point_size);
-    d.line_width = whole_pixels(s.line_width);
+    d.point_size = whole_pixels(s.point_size, kMaxPointSize);
+    d.line_width = whole_pixels(s.line_width, kMaxLineWidth);
     return d;
 }
 

@@ -13,6 +13,16 @@ namespace {
     throw Error("draws[" + std::to_string(draw) + "]: " + what);
 }
 
+// "[1, 64]" (the limits are whole numbers).
+std::string range(float lo, float hi) {
+    std::string s = "[";  // appended piecewise: gcc 12's -Wrestrict misfires on a chain of operator+
+    s += std::to_string(int(lo));
+    s += ", ";
+    s += std::to_string(int(hi));
+    s += ']';
+    return s;
+}
+
 bool finite(const glm::mat4& m) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
@@ -45,10 +55,10 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
             fail(i, "state.clip_plane_count must be in 0.." + std::to_string(kMaxClipPlanes));
         if (static_cast<int>(m.primitive) > static_cast<int>(Primitive::LineLoop))
             fail(i, "mesh.primitive is not a Primitive value");
-        if (!(s.point_size >= 1.0f && s.point_size <= 64.0f))  // also rejects NaN
-            fail(i, "state.point_size must be a finite number in [1, 64]");
-        if (!(s.line_width >= 1.0f && s.line_width <= 64.0f))
-            fail(i, "state.line_width must be a finite number in [1, 64]");
+        if (!(s.point_size >= kMinPointSize && s.point_size <= kMaxPointSize))  // also rejects NaN
+            fail(i, "state.point_size must be a finite number in " + range(kMinPointSize, kMaxPointSize));
+        if (!(s.line_width >= kMinLineWidth && s.line_width <= kMaxLineWidth))
+            fail(i, "state.line_width must be a finite number in " + range(kMinLineWidth, kMaxLineWidth));
         if (!finite(s.model) || !finite(s.view) || !finite(s.projection))
             fail(i, "state matrices must be finite");
         for (int l = 0; l < s.light_count; ++l) {

@@ -17,9 +17,11 @@ namespace tessera::detail {
 
 struct VertexUniforms;  // vertex/vertex_uniforms.h
 
-// A point size or line width (validated: finite, in [1, 64]) rounded to
-// whole pixels, halves up, as OpenGL rounds non-antialiased sizes.
-inline int whole_pixels(float size) { return std::clamp(int(std::floor(size + 0.5f)), 1, 64); }
+// A point size or line width (validated: finite, in [1, max_size]) rounded
+// to whole pixels, halves up, as OpenGL rounds non-antialiased sizes.
+inline int whole_pixels(float size, float max_size) {
+    return std::clamp(int(std::floor(size + 0.5f)), 1, int(max_size));
+}
 
 struct DrawSetup {
     std::uint32_t draw_index = 0;  // position of the draw in the frame

@@ -38,6 +38,9 @@
 // their partial blocks 8 (AVX2) or 4 (SSE) pixels at a time in 32-bit lanes.
 #pragma once
 
+#include <tessera/framebuffer.h>
+#include <tessera/state.h>
+
 #include <cstdint>
 
 namespace tessera::detail {
@@ -47,7 +50,7 @@ inline constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;  // 256 per pix
 inline constexpr int kMinSubpixelBits = 4;  // the coarse grid of DeviceOptions::subpixel_bits
 static_assert(kMinSubpixelBits <= kSubpixelBits);
 
-inline constexpr std::int64_t kMaxViewport = 16384;  // Framebuffer's maximum width/height
+inline constexpr std::int64_t kMaxViewport = Framebuffer::kMaxSize;
 inline constexpr std::int64_t kMaxSnapped = std::int64_t(1) << 29;
 
 // 2^21 - 2^16 = 2,031,616 pixels beyond each viewport edge.
@@ -74,8 +77,8 @@ static_assert((kBlockSize - 1) * kSubpixelOne * kMaxEdgeSum32 <= INT32_MAX);
 inline constexpr float kMinW = 1e-30f;
 
 // Sutherland-Hodgman adds at most one vertex per plane: 3 + near, far, eye,
-// 4 guard-band planes and kMaxClipPlanes (6) user planes.
-inline constexpr int kMaxClipPlanesTotal = 7 + 6;
+// 4 guard-band planes and kMaxClipPlanes user planes.
+inline constexpr int kMaxClipPlanesTotal = 7 + kMaxClipPlanes;
 inline constexpr int kMaxClipVertices = 3 + kMaxClipPlanesTotal;
 
 // Tile sizes (DeviceOptions::tile_size): powers of two, multiples of the block.
