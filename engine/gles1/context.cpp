@@ -490,8 +490,10 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
             d.mesh.texcoords = storage->texcoords.data();
         }
     }
-    pending_->frame.draws.push_back(d);
+    // Storage first: if the second push_back throws (out of memory), no
+    // recorded draw points into freed arrays.
     pending_->storage.push_back(std::move(storage));
+    pending_->frame.draws.push_back(d);
     return true;
 }
 
@@ -538,9 +540,11 @@ void Context::submit_pending() {
 
 void Context::reclaim(bool wait_all) {
     while (!in_flight_.empty() && (wait_all || in_flight_.front()->fence.ready())) {
+        // A frame fails only for want of memory (its arguments were checked
+        // at submit); it is done either way, so it leaves the queue.
         try {
             in_flight_.front()->fence.wait();
-        } catch (const tessera::Error&) {
+        } catch (...) {
             set_error(GL_OUT_OF_MEMORY);
         }
         in_flight_.pop_front();

@@ -1,9 +1,14 @@
 // The extern "C" GL entry points: each forwards to the calling thread's
 // current context (GL's model), or records GL_INVALID_OPERATION without one.
+// No C++ exception leaves them (a C caller cannot catch it): with_context
+// turns one into the context's error flag.
 #include "context.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+
+#include <new>
+#include <stdexcept>
 
 namespace tessera::gles1 {
 
@@ -11,10 +16,34 @@ namespace {
 thread_local Context* t_current = nullptr;
 thread_local GLenum t_no_context_error = GL_NO_ERROR;
 
+// The GL error for an exception thrown inside a call (gles1.h): memory that
+// could not be had is GL_OUT_OF_MEMORY, as GL specifies; anything else is an
+// operation the implementation could not carry out.
+GLenum gl_error_of_current_exception() {
+    try {
+        throw;
+    } catch (const std::bad_alloc&) {
+        return GL_OUT_OF_MEMORY;
+    } catch (const std::length_error&) {  // a std::vector asked for more than it can hold
+        return GL_OUT_OF_MEMORY;
+    } catch (...) {
+        return GL_INVALID_OPERATION;
+    }
+}
+
+// Every entry point runs through here (those returning a value capture it
+// in `f`), so this is the one place an exception is caught.
 template <class F>
-void with_context(F&& f) {
-    if (t_current) f(*t_current);
-    else if (t_no_context_error == GL_NO_ERROR) t_no_context_error = GL_INVALID_OPERATION;
+void with_context(F&& f) noexcept {
+    if (!t_current) {
+        if (t_no_context_error == GL_NO_ERROR) t_no_context_error = GL_INVALID_OPERATION;
+        return;
+    }
+    try {
+        f(*t_current);
+    } catch (...) {
+        t_current->set_error(gl_error_of_current_exception());
+    }
 }
 }  // namespace
 

@@ -14,3 +14,27 @@ endif()
 # DeviceOptions' speed knobs that move pixels: affine interpolation, 4-bit subpixels.
 tessera_test(tessera_speed_knobs_test SOURCES speed_knobs_test.cpp LIBS tessera_engine)
 tessera_test(tessera_texture_draw_test SOURCES texture_draw_test.cpp LIBS tessera_engine)
+# Allocation failures (support/allocation_limit.cpp replaces operator new,
+# hence an executable of its own): Device::finish() and GL_OUT_OF_MEMORY.
+tessera_test(tessera_out_of_memory_test SOURCES out_of_memory_test.cpp ../support/allocation_limit.cpp
+             LIBS tessera_gles1)
+# API misuses that must not compile (api_misuse.cpp): each is an object
+# library outside `all`, and its test builds it and expects the compiler's
+# diagnostic (gcc's and clang's wording). The correct uses build normally.
+add_library(tessera_api_uses OBJECT api_misuse.cpp)
+target_link_libraries(tessera_api_uses PRIVATE tessera_engine)
+tessera_warnings(tessera_api_uses)
+set(TESSERA_MISUSE_DIAGNOSTIC_TEMPORARY_FRAME "deleted (member )?function")
+set(TESSERA_MISUSE_DIAGNOSTIC_DROPPED_FENCE "nodiscard")
+foreach(misuse TEMPORARY_FRAME DROPPED_FENCE)
+  string(TOLOWER ${misuse} name)
+  set(target tessera_api_misuse_${name})
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL api_misuse.cpp)
+  target_link_libraries(${target} PRIVATE tessera_engine)
+  target_compile_definitions(${target} PRIVATE TESSERA_MISUSE_${misuse})
+  target_compile_options(${target} PRIVATE -Werror=unused-result)
+  add_test(NAME ${target} COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ${target})
+  # One build of the tree at a time.
+  set_tests_properties(${target} PROPERTIES LABELS unit RESOURCE_LOCK tessera_build_tree
+    PASS_REGULAR_EXPRESSION "${TESSERA_MISUSE_DIAGNOSTIC_${misuse}}")
+endforeach()

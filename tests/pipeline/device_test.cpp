@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -19,6 +20,15 @@ using tessera::Framebuffer;
 
 using FullScreenQuad = pipeline_test::Quad;  // by default the whole viewport at depth 0
 using pipeline_test::pixel;
+
+// submit() keeps a pointer to the frame, so it takes no temporary one
+// (api_misuse.cpp checks the diagnostic, and that a dropped fence warns).
+template <class F>
+concept Submittable = requires(Device& device, F&& frame, Framebuffer& fb) {
+    device.submit(static_cast<F&&>(frame), fb);
+};
+static_assert(Submittable<Frame&> && Submittable<const Frame&>);
+static_assert(!Submittable<Frame> && !Submittable<const Frame>, "a temporary Frame would dangle");
 
 TEST(Device, ClearOnlyFrameFillsTheClearColor) {
     Device device;
@@ -103,14 +113,48 @@ TEST(Device, BadDrawsAreReportedAtSubmit) {
     d.mesh.index_count = bad.size();
     frame.draws.push_back(d);
     try {
-        device.submit(frame, fb);
+        device.submit(frame, fb).wait();
         FAIL() << "expected an error";
     } catch (const tessera::Error& e) {
         EXPECT_NE(std::string(e.what()).find("indices[2]"), std::string::npos) << e.what();
     }
     frame.draws[0] = quad.draw({1, 1, 1, 1});
     frame.draws[0].state.light_count = 9;
-    EXPECT_THROW(device.submit(frame, fb), tessera::Error);
+    EXPECT_THROW(device.submit(frame, fb).wait(), tessera::Error);
+}
+
+// The limits users must respect are public constants, and the ones enforced.
+TEST(Device, PublicLimitsAreTheOnesEnforced) {
+    using namespace tessera;
+    EXPECT_NO_THROW(Framebuffer(Framebuffer::kMaxSize, 1, false));
+    EXPECT_THROW(Framebuffer(1, Framebuffer::kMaxSize + 1, false), Error);
+
+    Device device;
+    Framebuffer fb(8, 8);
+    FullScreenQuad quad;
+    Frame frame;
+    frame.draws.push_back(quad.draw({1, 1, 1, 1}));
+    const DrawState at_limits = [&] {
+        DrawState s = frame.draws[0].state;
+        s.point_size = kMaxPointSize;
+        s.line_width = kMaxLineWidth;
+        s.light_count = kMaxLights;
+        s.clip_plane_count = kMaxClipPlanes;  // (0, 0, 0, 0) planes keep everything
+        return s;
+    }();
+    frame.draws[0].state = at_limits;
+    EXPECT_NO_THROW(device.submit(frame, fb).wait());
+    const auto expect_rejected = [&](auto change) {
+        frame.draws[0].state = at_limits;
+        change(frame.draws[0].state);
+        EXPECT_THROW(device.submit(frame, fb).wait(), Error);
+    };
+    expect_rejected([](DrawState& s) { s.point_size = std::nextafter(kMaxPointSize, INFINITY); });
+    expect_rejected([](DrawState& s) { s.point_size = std::nextafter(kMinPointSize, 0.0f); });
+    expect_rejected([](DrawState& s) { s.line_width = std::nextafter(kMaxLineWidth, INFINITY); });
+    expect_rejected([](DrawState& s) { s.line_width = std::nextafter(kMinLineWidth, 0.0f); });
+    expect_rejected([](DrawState& s) { s.light_count = kMaxLights + 1; });
+    expect_rejected([](DrawState& s) { s.clip_plane_count = kMaxClipPlanes + 1; });
 }
 
 TEST(Device, TexturedDrawWithoutTexcoordsIsAnError) {
@@ -123,7 +167,7 @@ TEST(Device, TexturedDrawWithoutTexcoordsIsAnError) {
     frame.draws.push_back(quad.draw({1, 1, 1, 1}));
     frame.draws[0].state.texture_unit.texture = &texture;
     try {
-        device.submit(frame, fb);
+        device.submit(frame, fb).wait();
         FAIL() << "expected an error";
     } catch (const tessera::Error& e) {
         EXPECT_STREQ(e.what(), "draws[0]: state.texture_unit.texture is set but mesh.texcoords is null (a textured "
@@ -132,7 +176,7 @@ TEST(Device, TexturedDrawWithoutTexcoordsIsAnError) {
     frame.draws[0].state.texture_unit.texture = nullptr;  // untextured: texcoords not needed
     EXPECT_NO_THROW(device.submit(frame, fb).wait());
     frame.draws[0].state.texture_unit.mag_filter = tessera::TextureFilter::LinearMipmapLinear;
-    EXPECT_THROW(device.submit(frame, fb), tessera::Error);
+    EXPECT_THROW(device.submit(frame, fb).wait(), tessera::Error);
 }
 
 TEST(Device, NonFiniteTrianglesAreDroppedAndCounted) {

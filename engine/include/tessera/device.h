@@ -6,9 +6,10 @@
 ///   Device are not synchronized against each other).
 /// - Device::submit() returns at once; the frame is processed by the device's
 ///   frontend thread (vertex shading, setup, binning) and its worker threads
-///   (rasterization). The Frame, the meshes it references and the target
-///   Framebuffer must stay alive and must not be touched by the caller until
-///   the frame's fence has been waited on (or Device::finish() returned).
+///   (rasterization). The Frame, the meshes it references, the target
+///   Framebuffer and the FrameStats (if given) must stay alive and must not
+///   be touched by the caller until the frame's fence has been waited on (or
+///   Device::finish() returned).
 /// - Frames are processed in submission order.
 /// - No global state: two Devices are independent.
 #pragma once
@@ -122,6 +123,7 @@ struct FrameStats {
     std::vector<std::string> draw_kernels;
 };
 
+/// The completion of one submitted frame.
 class TESSERA_API Fence {
 public:
     Fence() = default;
@@ -143,8 +145,22 @@ public:
 
     /// Queues `frame` for drawing into `target`. Throws tessera::Error on
     /// invalid arguments (found before anything is queued).
-    Fence submit(const Frame& frame, Framebuffer& target, FrameStats* stats = nullptr);
-    /// Waits for every submitted frame.
+    /// The device keeps pointers to `frame`, `target` and `stats`: all three
+    /// must stay alive until the frame is done (its fence waited on, or
+    /// finish() returned). `stats`, if not null, is written once, by the
+    /// frontend thread, when the frame ends; read it only after that (it is
+    /// left untouched if the frame fails). [[nodiscard]]: the fence is the
+    /// one handle on this frame's own error (finish() reports it too, but
+    /// not which frame failed).
+    [[nodiscard]] Fence submit(const Frame& frame, Framebuffer& target, FrameStats* stats = nullptr);
+    /// A temporary Frame would be destroyed while the device still reads it
+    /// (`dev.submit(scene.make_frame(), fb)`): keep the frame in a variable.
+    Fence submit(const Frame&& frame, Framebuffer& target, FrameStats* stats = nullptr) = delete;
+    /// Waits for every submitted frame. If a frame failed since the last
+    /// finish() (arguments are checked by submit(), so in practice a
+    /// std::bad_alloc while drawing it), rethrows the first such
+    /// error after the wait, as that frame's Fence::wait() does (which
+    /// reports it as well).
     void finish();
 
     int threads() const;

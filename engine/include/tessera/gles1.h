@@ -6,7 +6,11 @@
 /// on the thread, and the usual gl* calls record draws into frames that the
 /// device renders. Semantics are OpenGL ES 1.1's, including the error model:
 /// an invalid call sets the context's error flag (first error wins until
-/// glGetError reads it) and has no other effect.
+/// glGetError reads it) and has no other effect. No C++ exception leaves a
+/// gl* function: a call that runs out of memory (a std::bad_alloc, also
+/// while a frame it waits for is drawn) sets GL_OUT_OF_MEMORY, as GL
+/// specifies, and any other internal failure GL_INVALID_OPERATION; the
+/// context stays usable.
 ///
 /// Subset: the common-profile calls below. GL_LIGHT_MODEL_LOCAL_VIEWER is
 /// accepted as an extension (desktop GL's value); blending supports the pairs

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace tessera {
@@ -98,6 +99,9 @@ struct Device::Impl {
     std::deque<Job> queue;
     bool busy = false;
     bool stopping = false;
+    // The first error of a frame that failed since the last finish(), for
+    // finish() to rethrow (its fence rethrows it too).
+    std::exception_ptr unreported_error;
     std::thread frontend;
 
     // Targets in a format other than RGBA8 are drawn through an RGBA8 shadow
@@ -169,6 +173,7 @@ struct Device::Impl {
             {
                 std::lock_guard lock(mutex);
                 busy = false;
+                if (error && !unreported_error) unreported_error = error;
             }
             idle_cv.notify_all();
         }
@@ -193,6 +198,7 @@ Fence Device::submit(const Frame& frame, Framebuffer& target, FrameStats* stats)
 void Device::finish() {
     std::unique_lock lock(impl_->mutex);
     impl_->idle_cv.wait(lock, [&] { return impl_->queue.empty() && !impl_->busy; });
+    if (std::exception_ptr error = std::exchange(impl_->unreported_error, nullptr)) std::rethrow_exception(error);
 }
 
 int Device::threads() const { return impl_->arena->max_concurrency(); }
