@@ -216,7 +216,8 @@ TEST(Fog, InvalidParametersAreErrors) {
                     Fog{true, FogMode::Linear, {0, 0, 0, 1}, 1.0f, NAN, 1.0f},
                     Fog{true, FogMode::Linear, {0, 0, 0, 1}, 1.0f, 0.0f, INFINITY}}) {
         try {
-            device.submit(frame_of(floor.draw({1, 1, 1, 1}, bad)), fb).wait();
+            const Frame frame = frame_of(floor.draw({1, 1, 1, 1}, bad));
+            device.submit(frame, fb).wait();
             ADD_FAILURE() << "accepted";
         } catch (const Error& e) {
             EXPECT_NE(std::string(e.what()).find("draws[0]: state.fog."), std::string::npos) << e.what();

@@ -40,7 +40,8 @@ Result render_scene(const tessera::scene::Scene& s) {
     Device device;
     Framebuffer fb(s.width, s.height);
     Result r;
-    device.submit(s.make_frame(), fb, &r.stats).wait();
+    const tessera::Frame frame = s.make_frame();
+    device.submit(frame, fb, &r.stats).wait();
     r.width = s.width;
     r.height = s.height;
     r.rgba = fb.read_rgba8_top_down();
