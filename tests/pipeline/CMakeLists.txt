@@ -14,3 +14,7 @@ endif()
 # DeviceOptions' speed knobs that move pixels: affine interpolation, 4-bit subpixels.
 tessera_test(tessera_speed_knobs_test SOURCES speed_knobs_test.cpp LIBS tessera_engine)
 tessera_test(tessera_texture_draw_test SOURCES texture_draw_test.cpp LIBS tessera_engine)
+# GL ES 1.1's framebuffer stages: viewport, depth range, polygon offset,
+# blend factors, color mask, logic op, stencil.
+tessera_test(tessera_viewport_test SOURCES viewport_test.cpp LIBS tessera_engine)
+tessera_test(tessera_framebuffer_ops_test SOURCES framebuffer_ops_test.cpp LIBS tessera_engine)

@@ -94,6 +94,7 @@ struct Draw {
 struct Frame {
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  ///< clamped to [0,1]
     float clear_depth = 1.0f;                        ///< [0,1]
+    std::uint8_t clear_stencil = 0;                  ///< with `clear`, if the target has a stencil buffer
     bool clear = true;
     std::vector<Draw> draws;
 };

@@ -10,7 +10,9 @@
 /// target receives exactly the 8-bit values divided by 255, and blending
 /// reads it back as 8-bit values. Depth is 32-bit float, or absent (then the
 /// depth test always passes and nothing is written, as in GL without a
-/// depth buffer).
+/// depth buffer). Stencil is an optional 8-bit buffer (one byte per pixel,
+/// tightly packed, bottom row first; owned ones start at 0); without one the
+/// stencil test always passes (DrawState::stencil).
 #pragma once
 
 #include <tessera/export.h>
@@ -29,15 +31,21 @@ TESSERA_API std::size_t bytes_per_pixel(PixelFormat format);
 
 class TESSERA_API Framebuffer {
 public:
-    /// Owned storage: width x height color (and depth, if with_depth).
-    /// Throws tessera::Error if width or height is outside 1..16384.
-    Framebuffer(int width, int height, bool with_depth = true, PixelFormat format = PixelFormat::RGBA8);
+    /// Owned storage: width x height color (and depth, if with_depth;
+    /// stencil, if with_stencil). Throws tessera::Error if width or height is
+    /// outside 1..16384.
+    Framebuffer(int width, int height, bool with_depth = true, PixelFormat format = PixelFormat::RGBA8,
+                bool with_stencil = false);
 
     /// Borrowed storage. `color` must hold height rows of stride_bytes each
     /// (stride_bytes >= bytes_per_pixel(format) * width); `depth` may be null (no depth buffer) or
     /// hold width * height floats, tightly packed, bottom row first.
     Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
                 float* depth);
+    /// Borrowed storage with a stencil buffer: `stencil` may be null (none) or
+    /// hold width * height bytes, tightly packed, bottom row first.
+    Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
+                float* depth, std::uint8_t* stencil);
 
     Framebuffer(const Framebuffer&) = delete;
     Framebuffer& operator=(const Framebuffer&) = delete;
@@ -52,6 +60,8 @@ public:
     const std::uint8_t* color_row(int y) const { return color_ + static_cast<std::size_t>(y) * stride_; }
     float* depth() { return depth_; }  // null without a depth buffer
     const float* depth() const { return depth_; }
+    std::uint8_t* stencil() { return stencil_; }  // null without a stencil buffer
+    const std::uint8_t* stencil() const { return stencil_; }
 
     /// Copy of the color buffer as tightly packed RGBA8 (converted from the
     /// format), TOP row first (the order image files use).
@@ -63,8 +73,10 @@ private:
     std::size_t stride_ = 0;
     std::uint8_t* color_ = nullptr;
     float* depth_ = nullptr;
+    std::uint8_t* stencil_ = nullptr;
     std::unique_ptr<std::uint8_t[]> owned_color_;
     std::unique_ptr<float[]> owned_depth_;
+    std::unique_ptr<std::uint8_t[]> owned_stencil_;
 };
 
 }  // namespace tessera

@@ -187,8 +187,9 @@ void FrameBins::setup_chunk(std::size_t chunk, const DrawSetup& draw, const Shad
     stats.triangles_in += tri_end - tri_begin;
     const std::size_t nv = std::size_t(verts.varyings.count);
     // Batches need the per-vertex outcodes and window positions, and
-    // BlockRecords (no varyings).
-    if (im.target.triangle_batches && nv == 0 && verts.outcode && is_triangle_primitive(draw.primitives.primitive)) {
+    // BlockRecords (no varyings); their planes know no polygon offset.
+    if (im.target.triangle_batches && nv == 0 && verts.outcode && is_triangle_primitive(draw.primitives.primitive) &&
+        !draw.polygon_offset.fill) {
         const TriangleBatchInputs inputs = make_batch_inputs(ctx);
         TriangleBatch batch;
         // Where the lanes decide almost nothing (triangles bigger than 8x8

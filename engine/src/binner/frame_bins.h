@@ -110,6 +110,7 @@ struct ClearState {
     bool clear = true;
     std::uint8_t color[4] = {0, 0, 0, 255};  // already converted to RGBA8
     float depth = 1.0f;
+    std::uint8_t stencil = 0;
 };
 
 // Early depth rejection needs an upper bound of the stored depth of each

@@ -27,7 +27,7 @@ std::size_t bytes_per_pixel(PixelFormat format) {
     throw Error("framebuffer: unknown pixel format");
 }
 
-Framebuffer::Framebuffer(int width, int height, bool with_depth, PixelFormat format)
+Framebuffer::Framebuffer(int width, int height, bool with_depth, PixelFormat format, bool with_stencil)
     : width_(width), height_(height), format_(format) {
     check_size(width, height);
     stride_ = static_cast<std::size_t>(width) * bytes_per_pixel(format);
@@ -38,6 +38,10 @@ Framebuffer::Framebuffer(int width, int height, bool with_depth, PixelFormat for
         owned_depth_.reset(new float[pixels]);
         for (std::size_t i = 0; i < pixels; ++i) owned_depth_[i] = 1.0f;
         depth_ = owned_depth_.get();
+    }
+    if (with_stencil) {
+        owned_stencil_.reset(new std::uint8_t[pixels]());
+        stencil_ = owned_stencil_.get();
     }
 }
 
@@ -51,6 +55,12 @@ Framebuffer::Framebuffer(int width, int height, PixelFormat format, void* color,
     if (stride_bytes < row_bytes)
         throw Error("framebuffer: stride_bytes " + std::to_string(stride_bytes) +
                     " is less than width * bytes per pixel (" + std::to_string(row_bytes) + ")");
+}
+
+Framebuffer::Framebuffer(int width, int height, PixelFormat format, void* color, std::size_t stride_bytes,
+                         float* depth, std::uint8_t* stencil)
+    : Framebuffer(width, height, format, color, stride_bytes, depth) {
+    stencil_ = stencil;
 }
 
 std::vector<std::uint8_t> Framebuffer::read_rgba8_top_down() const {

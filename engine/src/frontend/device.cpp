@@ -131,7 +131,7 @@ struct Device::Impl {
         const std::size_t w = static_cast<std::size_t>(target.width()), h = static_cast<std::size_t>(target.height());
         if (shadow_color.size() < w * h * 4) shadow_color.resize(w * h * 4);
         shadow.emplace(target.width(), target.height(), PixelFormat::RGBA8, shadow_color.data(), w * 4,
-                       target.depth());
+                       target.depth(), target.stencil());
         if (!frame.clear)  // blending and uncovered pixels need the target's colors
             for (int y = 0; y < target.height(); ++y) detail::read_row_as_rgba8(target, y, shadow->color_row(y));
         return *shadow;

@@ -5,6 +5,7 @@
 #include "setup/assembly.h"
 #include "setup/draw_reject.h"
 #include "setup/draw_setup.h"
+#include "setup/viewport.h"
 #include "setup/window_vertices.h"
 #include "vertex/varyings.h"
 #include "vertex/vertex_kernels.h"
@@ -94,6 +95,16 @@ DrawSetup make_draw_setup(const Draw& draw, std::uint32_t index) {
     d.depth_func = s.depth_func;
     d.depth_write = s.depth_write;
     d.blend = s.blend;
+    d.blend_src = s.blend_src;
+    d.blend_dst = s.blend_dst;
+    d.color_mask = s.color_mask;
+    d.logic_op_enabled = s.logic_op_enabled;
+    d.logic_op = s.logic_op;
+    d.stencil = s.stencil;
+    d.stencil.ref = std::clamp(s.stencil.ref, 0, 255);
+    d.polygon_offset = s.polygon_offset;
+    d.polygon_offset.fill = s.polygon_offset.fill && is_triangle_primitive(draw.mesh.primitive);
+    d.viewport = s.viewport;
     d.varyings = varying_layout_of(s);
     d.fog = s.fog;
     d.fog.color = glm::clamp(s.fog.color, 0.0f, 1.0f);
@@ -179,8 +190,9 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
         w->setup.affine = knobs_.interpolation == Interpolation::Affine;
         w->setup.subpixel_bits = knobs_.subpixel_bits;
         w->triangles = primitive_count(w->setup.primitives);
-        const bool outside_view = draw_outside_view(draw);
-        w->rejected = outside_view || draw_outside_scissor(draw, target.width(), target.height());
+        const bool outside_viewport = draw_outside_viewport(draw, target.width(), target.height());
+        const bool outside_view = !outside_viewport && draw_outside_view(draw);
+        w->rejected = outside_viewport || outside_view || draw_outside_scissor(draw, target.width(), target.height());
         if (w->rejected) {
             // The same counts as if every triangle had been rejected by its outcodes.
             ++stats.draws_rejected;
@@ -189,14 +201,16 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
             stats.triangles_rejected += w->triangles;
             w->triangles = 0;
             if (kernel_names)
-                stats.draw_kernels.emplace_back(outside_view ? "rejected: bounding box outside the frustum"
-                                                             : "rejected: bounding box outside the scissor");
+                stats.draw_kernels.emplace_back(outside_viewport ? "rejected: viewport outside the framebuffer"
+                                                : outside_view   ? "rejected: bounding box outside the frustum"
+                                                                 : "rejected: bounding box outside the scissor");
             continue;
         }
         w->uniforms = make_vertex_uniforms(lit_state(draw));
         w->uniforms.force_generic = generic_kernels_;
-        w->window = make_window_params(draw.state.clip_plane_count, target.width(), target.height(),
-                                       knobs_.subpixel_bits);
+        w->window = make_window_params(draw.state.clip_plane_count,
+                                       resolve_viewport(draw.state.viewport, target.width(), target.height()),
+                                       target.width(), target.height(), knobs_.subpixel_bits);
         w->uniforms.fast_rsqrt = knobs_.fast_rsqrt;
         w->uniforms.fast_pow = knobs_.fast_pow;
         if (w->uniforms.phong) w->setup.phong = &w->uniforms;  // the raster lights per pixel
@@ -210,7 +224,8 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
                                            : std::string(vertex_kernel_name(w->uniforms)) + vertex_math_name(w->uniforms);
             stats.draw_kernels.push_back(
                 "vertex=" + vertex + " " +
-                raster_kernel_name(pixel_state_of(w->setup, target.depth() != nullptr), generic_kernels_));
+                raster_kernel_name(pixel_state_of(w->setup, target.depth() != nullptr, target.stencil() != nullptr),
+                                   generic_kernels_));
         }
     }
 
@@ -230,6 +245,7 @@ void FrameProcessor::run(const Frame& frame, Framebuffer& target, FrameStats& st
     fw.first_clear.clear = frame.clear;
     for (int i = 0; i < 4; ++i) fw.first_clear.color[i] = float_to_unorm8(frame.clear_color[i]);
     fw.first_clear.depth = frame.clear_depth;
+    fw.first_clear.stencil = frame.clear_stencil;
     fw.later_clear = fw.first_clear;
     fw.later_clear.clear = false;
     // Early depth bounds start from the frame's clear and are carried from

@@ -1,5 +1,7 @@
 #include "frontend/frame_validation.h"
 
+#include "setup/raster_limits.h"
+
 #include <tessera/error.h>
 
 #include <cmath>
@@ -8,6 +10,10 @@
 namespace tessera::detail {
 
 namespace {
+
+// GL_MAX_VIEWPORT_DIMS: the largest framebuffer (the guard band's bounds
+// assume no larger viewport).
+constexpr int kMaxViewportDimension = int(kMaxViewport);
 
 [[noreturn]] void fail(std::size_t draw, const std::string& what) {
     throw Error("draws[" + std::to_string(draw) + "]: " + what);
@@ -18,6 +24,33 @@ bool finite(const glm::mat4& m) {
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(m[c][r])) return false;
     return true;
+}
+
+// Viewport, depth range, blending, logic op, stencil and polygon offset.
+void validate_framebuffer_state(std::size_t i, const DrawState& s) {
+    const Viewport& v = s.viewport;
+    const bool whole = v.width == -1 && v.height == -1;
+    if (!whole && !(v.width >= 0 && v.width <= kMaxViewportDimension && v.height >= 0 &&
+                    v.height <= kMaxViewportDimension))
+        fail(i, "state.viewport size " + std::to_string(v.width) + "x" + std::to_string(v.height) +
+                    ": width and height must both be -1 (the whole framebuffer) or in 0.." +
+                    std::to_string(kMaxViewportDimension));
+    if (!(v.depth_near >= 0.0f && v.depth_near <= 1.0f && v.depth_far >= 0.0f && v.depth_far <= 1.0f))
+        fail(i, "state.viewport.depth_near and depth_far must be in [0, 1]");
+    if (unsigned(s.blend) > unsigned(BlendMode::Factors)) fail(i, "state.blend is not a BlendMode");
+    if (unsigned(s.blend_src) > unsigned(BlendFactor::SrcAlphaSaturate))
+        fail(i, "state.blend_src is not a BlendFactor");
+    if (unsigned(s.blend_dst) > unsigned(BlendFactor::SrcAlphaSaturate))
+        fail(i, "state.blend_dst is not a BlendFactor");
+    if (unsigned(s.logic_op) > unsigned(LogicOp::Set)) fail(i, "state.logic_op is not a LogicOp");
+    const Stencil& st = s.stencil;
+    if (unsigned(st.func) > unsigned(CompareFunc::Always)) fail(i, "state.stencil.func is not a CompareFunc");
+    for (const StencilOp op : {st.fail, st.depth_fail, st.pass})
+        if (unsigned(op) > unsigned(StencilOp::Invert))
+            fail(i, "state.stencil.fail, depth_fail and pass must be StencilOp values");
+    if (unsigned(s.depth_func) > unsigned(CompareFunc::Always)) fail(i, "state.depth_func is not a CompareFunc");
+    if (!std::isfinite(s.polygon_offset.factor) || !std::isfinite(s.polygon_offset.units))
+        fail(i, "state.polygon_offset.factor and units must be finite");
 }
 
 }  // namespace
@@ -90,6 +123,7 @@ void validate_frame(const Frame& frame, const Framebuffer& target) {
             if (s.scissor.height < 0)
                 fail(i, "state.scissor.height must be >= 0 (is " + std::to_string(s.scissor.height) + ")");
         }
+        validate_framebuffer_state(i, s);
         for (const Material* mat : {&s.front_material, &s.back_material})
             if (!(mat->shininess >= 0.0f) || !std::isfinite(mat->shininess))
                 fail(i, "state material shininess must be a finite number >= 0");

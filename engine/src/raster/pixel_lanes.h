@@ -54,6 +54,7 @@ struct Lanes {
     static I iadd(I a, I b) { return _mm256_add_epi32(a, b); }
     static I ior(I a, I b) { return _mm256_or_si256(a, b); }
     static I iand(I a, I b) { return _mm256_and_si256(a, b); }
+    static I ixor(I a, I b) { return _mm256_xor_si256(a, b); }
     static I imin(I a, I b) { return _mm256_min_epi32(a, b); }
     static I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
     static I isub(I a, I b) { return _mm256_sub_epi32(a, b); }
@@ -115,6 +116,7 @@ struct Lanes {
     static I iadd(I a, I b) { return _mm_add_epi32(a, b); }
     static I ior(I a, I b) { return _mm_or_si128(a, b); }
     static I iand(I a, I b) { return _mm_and_si128(a, b); }
+    static I ixor(I a, I b) { return _mm_xor_si128(a, b); }
     static I imin(I a, I b) { return _mm_min_epi32(a, b); }
     static I imul(I a, I b) { return _mm_mullo_epi32(a, b); }
     static I isub(I a, I b) { return _mm_sub_epi32(a, b); }
@@ -183,6 +185,7 @@ struct Lanes {
     static I iadd(I a, I b) { return std::int32_t(std::uint32_t(a) + std::uint32_t(b)); }
     static I ior(I a, I b) { return a | b; }
     static I iand(I a, I b) { return a & b; }
+    static I ixor(I a, I b) { return a ^ b; }
     static I imin(I a, I b) { return a < b ? a : b; }
     static I imul(I a, I b) { return std::int32_t(std::uint32_t(a) * std::uint32_t(b)); }
     static I isub(I a, I b) { return std::int32_t(std::uint32_t(a) - std::uint32_t(b)); }

@@ -7,6 +7,7 @@
 
 #include "raster/pixel_alpha_test.h"
 #include "raster/pixel_fog.h"
+#include "raster/pixel_framebuffer_ops.h"
 #include "raster/pixel_lanes.h"
 #include "raster/pixel_phong.h"
 #include "raster/pixel_texture.h"
@@ -75,24 +76,30 @@ struct State {
         if constexpr (V.generic) return ps.phong.uniforms != nullptr;
         else return V.phong;
     }
+    // The stages of PixelState::needs_generic (compile-time off elsewhere).
+    static bool stencil(const PixelState& ps) {
+        if constexpr (V.generic) return ps.stencil.enabled;
+        else return false;
+    }
+    static bool logic_op(const PixelState& ps) {
+        if constexpr (V.generic) return ps.logic_op;
+        else return false;
+    }
+    static bool color_mask(const PixelState& ps) {
+        if constexpr (V.generic) return ps.color_write_mask != 0xFFFFFFFFu;
+        else return false;
+    }
 };
-
-// x * y / 255 for 8-bit x, y, rounded: llvmpipe's lp_build_mul_norm for
-// 8-bit unorms, (t + (t >> 8) + 128) >> 8 with t = x * y.
-inline Lanes::I mul8(Lanes::I x, Lanes::I y) {
-    using L = Lanes;
-    const L::I t = L::imul(x, y);
-    return L::shr<8>(L::iadd(L::iadd(t, L::shr<8>(t)), L::isplat(128)));
-}
 
 // Shades the pixels `bits` (bit c = column c) of row r of a block. Always
 // inlined into the block loop, so what is the same for every row (the
 // block's planes, a flat color's bytes) is computed once per block.
-// back_face: the triangle's kTriangleBackFace (Phong only).
+// back_face: the triangle's kTriangleBackFace (Phong only). stencil: the
+// row's stencil bytes (null unless S::stencil).
 template <KernelVariant V>
 [[gnu::always_inline]] inline std::uint64_t shade_row(const BlockPlanes& bp, const BlockVaryings& bvary,
-                                                     const PixelState& ps, std::uint32_t* color, float* depth, int r,
-                                                     unsigned bits, bool back_face) {
+                                                     const PixelState& ps, std::uint32_t* color, float* depth,
+                                                     std::uint8_t* stencil, int r, unsigned bits, bool back_face) {
     using L = Lanes;
     using S = State<V>;
     std::uint64_t written = 0;
@@ -104,14 +111,20 @@ template <KernelVariant V>
         const L::F fc = L::add(L::fsplat(float(o)), L::iota());
         L::I live = L::from_bits(lane_bits);
         L::F z = L::fsplat(0.0f), stored_z = L::fsplat(0.0f);
+        L::I depth_pass = L::isplat(-1);  // for the stencil test, which runs first
         if (S::depth_test(ps)) {
             // pipeline.md 6: z_w linear in window space; clamped to the depth range.
             z = L::clamp01(plane_at(bp, BlockPlanes::kZ, fr, fc));
             stored_z = L::fload(depth + o);
-            live = L::iand(live, L::compare(S::depth_func(ps), z, stored_z));
-            if (!L::sign_bits(live)) continue;
-            // With the alpha test, depth is written after it.
-            if (S::depth_write(ps) && !S::alpha_test(ps)) L::fstore(depth + o, L::fselect(live, z, stored_z));
+            const L::I z_pass = L::compare(S::depth_func(ps), z, stored_z);
+            if (S::stencil(ps)) {
+                depth_pass = z_pass;  // fragments failing it still update the stencil
+            } else {
+                live = L::iand(live, z_pass);
+                if (!L::sign_bits(live)) continue;
+                // With the alpha test, depth is written after it.
+                if (S::depth_write(ps) && !S::alpha_test(ps)) L::fstore(depth + o, L::fselect(live, z, stored_z));
+            }
         }
         // Perspective-correct: (a q) / q with q = w_min / w linear in window
         // space (affine: setup made q = 1, divided only for varyings: exact).
@@ -143,12 +156,20 @@ template <KernelVariant V>
         for (int k = 0; k < 4; ++k) channel[k] = L::round_to_int(L::mul(c[k], scale));
         if (S::alpha_test(ps)) {
             live = L::iand(live, alpha_test_pass(ps.alpha_test, channel[3]));
+            if (S::depth_test(ps) && S::depth_write(ps) && !S::stencil(ps))
+                L::fstore(depth + o, L::fselect(live, z, stored_z));
+            if (!L::sign_bits(live)) continue;
+        }
+        // GL's order: alpha test, stencil test, depth test.
+        if (S::stencil(ps)) {
+            live = stencil_test(ps.stencil, stencil + o, live, depth_pass);
             if (S::depth_test(ps) && S::depth_write(ps)) L::fstore(depth + o, L::fselect(live, z, stored_z));
             if (!L::sign_bits(live)) continue;
         }
         const L::I dst = L::iload(color + o);
         const L::I byte_mask = L::isplat(255);
-        const BlendMode blend = S::blend(ps);
+        // The logic op replaces blending (GL).
+        const BlendMode blend = S::logic_op(ps) ? BlendMode::None : S::blend(ps);
         if (blend != BlendMode::None) {
             const L::I d[4] = {L::iand(dst, byte_mask), L::iand(L::shr<8>(dst), byte_mask),
                                L::iand(L::shr<16>(dst), byte_mask), L::shr<24>(dst)};
@@ -163,13 +184,20 @@ template <KernelVariant V>
                 const L::I one_minus_a = L::isub(byte_mask, a);
                 for (int k = 0; k < 4; ++k)
                     channel[k] = L::imin(L::iadd(mul8(channel[k], a), mul8(d[k], one_minus_a)), byte_mask);
-            } else {
+            } else if (blend == BlendMode::Add) {
                 // Saturating add of the RGBA8 source to the stored value.
                 for (int k = 0; k < 4; ++k) channel[k] = L::imin(L::iadd(channel[k], d[k]), byte_mask);
+            } else {
+                blend_with_factors(ps, channel, d);
             }
         }
-        const L::I packed = L::ior(L::ior(channel[0], L::shl<8>(channel[1])),
-                                   L::ior(L::shl<16>(channel[2]), L::shl<24>(channel[3])));
+        L::I packed = L::ior(L::ior(channel[0], L::shl<8>(channel[1])),
+                             L::ior(L::shl<16>(channel[2]), L::shl<24>(channel[3])));
+        if (S::logic_op(ps)) packed = logic_op(ps.logic_op_mode, packed, dst);
+        if (S::color_mask(ps)) {
+            const L::I write = L::isplat(std::int32_t(ps.color_write_mask));
+            packed = L::ior(L::iand(packed, write), L::iand(dst, inot(write)));
+        }
         L::istore(color + o, L::iselect(live, packed, dst));
         written += unsigned(std::popcount(L::sign_bits(live)));
     }

@@ -4,7 +4,7 @@
 
 namespace tessera::detail {
 
-PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
+PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer, bool has_stencil_buffer) {
     PixelState ps;
     ps.smooth = d.shade_model != ShadeModel::Flat;  // Phong interpolates the unlit colors
     ps.perspective = !d.affine;
@@ -12,6 +12,24 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
     ps.depth_write = d.depth_write;
     ps.depth_func = d.depth_func;
     ps.blend = d.blend;
+    if (d.blend == BlendMode::Factors) {
+        ps.blend_src = d.blend_src;
+        ps.blend_dst = d.blend_dst;
+    }
+    const ColorMask& cm = d.color_mask;
+    ps.color_write_mask = (cm.r ? 0xFFu : 0u) | (cm.g ? 0xFF00u : 0u) | (cm.b ? 0xFF0000u : 0u) | (cm.a ? 0xFF000000u : 0u);
+    ps.logic_op = d.logic_op_enabled;
+    ps.logic_op_mode = d.logic_op;
+    if (d.stencil.enabled && has_stencil_buffer) {
+        ps.stencil.enabled = true;
+        ps.stencil.func = d.stencil.func;
+        ps.stencil.ref = d.stencil.ref;
+        ps.stencil.value_mask = d.stencil.value_mask;
+        ps.stencil.write_mask = d.stencil.write_mask;
+        ps.stencil.fail = d.stencil.fail;
+        ps.stencil.depth_fail = d.stencil.depth_fail;
+        ps.stencil.pass = d.stencil.pass;
+    }
     ps.varying_count = d.varyings.count;
     if (d.fog.enabled) {
         ps.fog.enabled = true;
@@ -41,7 +59,7 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer) {
 
 KernelVariant kernel_variant(const PixelState& ps, bool generic) {
     KernelVariant v;
-    if (generic) {
+    if (generic || ps.needs_generic()) {
         v.generic = true;
         return v;
     }
@@ -68,7 +86,17 @@ KernelVariant kernel_variant(const PixelState& ps, bool generic) {
 
 std::string raster_kernel_name(const PixelState& ps, bool generic) {
     const KernelVariant v = kernel_variant(ps, generic);
-    if (v.generic) return "raster=generic";
+    if (v.generic) {
+        // The stages that chose the generic kernel, for --stats.
+        std::string s = "raster=generic";
+        if (!generic) {
+            if (ps.blend == BlendMode::Factors) s += "/blend_factors";
+            if (ps.color_write_mask != 0xFFFFFFFFu) s += "/color_mask";
+            if (ps.logic_op) s += "/logic_op";
+            if (ps.stencil.enabled) s += "/stencil";
+        }
+        return s;
+    }
     std::string s = v.phong         ? "raster=phong"
                     : !v.smooth     ? "raster=flat"
                     : v.perspective ? "raster=smooth"
@@ -83,6 +111,7 @@ std::string raster_kernel_name(const PixelState& ps, bool generic) {
         case BlendMode::None: s += "/blend_none"; break;
         case BlendMode::Alpha: s += "/blend_alpha"; break;
         case BlendMode::Add: s += "/blend_add"; break;
+        case BlendMode::Factors: s += "/blend_factors"; break;
     }
     if (v.texture || (v.phong && ps.texture.sampler)) s += "/texture";
     if (v.fog || (v.phong && ps.fog.enabled)) {

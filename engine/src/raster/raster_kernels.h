@@ -51,6 +51,15 @@ struct PixelTexture {
     int slot_s = -1, slot_t = -1;              // varying slots of kVaryingTexS/T
 };
 
+// The stencil test (raster/pixel_stencil.h); on only with a stencil buffer.
+struct PixelStencil {
+    bool enabled = false;
+    CompareFunc func = CompareFunc::Always;
+    int ref = 0;  // 0..255
+    int value_mask = 0xFF, write_mask = 0xFF;
+    StencilOp fail = StencilOp::Keep, depth_fail = StencilOp::Keep, pass = StencilOp::Keep;
+};
+
 // What a draw's pixels do.
 struct PixelState {
     bool smooth = true;
@@ -64,9 +73,24 @@ struct PixelState {
     PixelFog fog;
     PixelAlphaTest alpha_test;
     PixelPhong phong;
+    // The framebuffer stages of GL ES 1.1 beyond the specialized kernels'
+    // (only the generic kernel runs them, see kernel_variant): blend factors
+    // (BlendMode::Factors), the color mask, the logic op and the stencil test.
+    BlendFactor blend_src = BlendFactor::One, blend_dst = BlendFactor::Zero;
+    std::uint32_t color_write_mask = 0xFFFFFFFFu;  // bits of the RGBA8 word that are written
+    bool logic_op = false;
+    LogicOp logic_op_mode = LogicOp::Copy;
+    PixelStencil stencil;
+
+    // True if a stage only the generic kernel has is on.
+    bool needs_generic() const {
+        return blend == BlendMode::Factors || color_write_mask != 0xFFFFFFFFu || logic_op || stencil.enabled;
+    }
 };
 
-PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
+// The stencil test is on only when the target has a stencil buffer (GL: the
+// test always passes without one); likewise depth.
+PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer, bool has_stencil_buffer);
 
 // The state a kernel is compiled for (its template argument). The depth
 // variants cover the common cases; others read func and mask at run time.
@@ -77,7 +101,9 @@ PixelState pixel_state_of(const DrawSetup& d, bool has_depth_buffer);
 // read fog and alpha test at run time too; the sampler itself is one
 // function per instruction set that switches on filters and environment.
 // `generic` reads everything from PixelState at run time
-// (DeviceOptions::generic_kernels). Phong kernels specialize only the blend
+// (DeviceOptions::generic_kernels); it is also the kernel of every draw with
+// a stage of PixelState::needs_generic (blend factors, color mask, logic op,
+// stencil), so those stages cost the other draws nothing. Phong kernels specialize only the blend
 // mode: depth, fog and alpha test are read at run time (the per-pixel
 // lighting dominates their cost).
 enum class DepthVariant : std::uint8_t { Off, LessWrite, LEqualWrite, Runtime };
@@ -105,6 +131,8 @@ struct TileTarget {
     std::size_t color_stride = 0;   // bytes
     float* depth = nullptr;         // row 0, or null
     std::size_t depth_stride = 0;   // floats
+    std::uint8_t* stencil = nullptr;  // row 0, or null
+    std::size_t stencil_stride = 0;   // bytes
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     // Early depth rejection: an upper bound of the stored depth of every 8x8
     // block of the tile (row-major, block_zmax_stride per row, block (0, 0)

@@ -24,6 +24,10 @@ void clear_tile(const ClearState& clear, const TileTarget& tt) {
             float* d = tt.depth + std::size_t(y) * tt.depth_stride;
             std::fill(d + tt.x0, d + tt.x1, clear.depth);
         }
+        if (tt.stencil) {
+            std::uint8_t* s = tt.stencil + std::size_t(y) * tt.stencil_stride;
+            std::fill(s + tt.x0, s + tt.x1, clear.stencil);
+        }
     }
 }
 
@@ -39,6 +43,8 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
     tt.color_stride = fb.stride_bytes();
     tt.depth = fb.depth();
     tt.depth_stride = std::size_t(fb.width());
+    tt.stencil = fb.stencil();
+    tt.stencil_stride = std::size_t(fb.width());
     tt.x0 = (tile % im.tiles_x) * size;
     tt.y0 = (tile / im.tiles_x) * size;
     tt.x1 = std::min(tt.x0 + size, std::min(fb.width(), im.target.width));
@@ -70,7 +76,7 @@ void rasterize_tile(const FrameBins& bins, int tile, const ClearState& clear, Fr
         const BinChunk& chunk = *im.chunk_pool[run.chunk];
         if (chunk.draw != last_draw) {  // consecutive chunks usually share a draw
             last_draw = chunk.draw;
-            ps = pixel_state_of(*chunk.draw, tt.depth != nullptr);
+            ps = pixel_state_of(*chunk.draw, tt.depth != nullptr, tt.stencil != nullptr);
             draw = select_draw_triangles(level, ps, generic_kernels);
         }
         const ChunkRecords records{chunk.records.data(), chunk.blocks.data(), chunk.varying_planes.data()};

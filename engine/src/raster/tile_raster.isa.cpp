@@ -95,8 +95,9 @@ std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, con
         const int y = by + r;
         auto* color = reinterpret_cast<std::uint32_t*>(tt.color + std::size_t(y) * tt.color_stride) + bx;
         float* depth = depth_test ? tt.depth + std::size_t(y) * tt.depth_stride + bx : nullptr;
+        std::uint8_t* stencil = S::stencil(ps) ? tt.stencil + std::size_t(y) * tt.stencil_stride + bx : nullptr;
         if (full_width) {
-            written += shade_row<V>(bp, bvary, ps, color, depth, r, bits, back_face);
+            written += shade_row<V>(bp, bvary, ps, color, depth, stencil, r, bits, back_face);
             continue;
         }
         // The block sticks out of the framebuffer's right edge: work on a
@@ -104,14 +105,17 @@ std::uint64_t shade_block(const BlockPlanes& bp, const BlockVaryings& bvary, con
         const int n = tt.x1 - bx;
         std::uint32_t color_copy[kB] = {};
         float depth_copy[kB] = {};
+        std::uint8_t stencil_copy[kB] = {};
         for (int i = 0; i < n; ++i) {
             color_copy[i] = color[i];
             if (depth_test) depth_copy[i] = depth[i];
+            if (stencil) stencil_copy[i] = stencil[i];
         }
-        written += shade_row<V>(bp, bvary, ps, color_copy, depth_copy, r, bits, back_face);
+        written += shade_row<V>(bp, bvary, ps, color_copy, depth_copy, stencil_copy, r, bits, back_face);
         for (int i = 0; i < n; ++i) {
             color[i] = color_copy[i];
             if (depth_test) depth[i] = depth_copy[i];
+            if (stencil) stencil[i] = stencil_copy[i];
         }
     }
     return written;
@@ -170,7 +174,8 @@ std::uint64_t draw_block_record(const BlockRecord& b, const PixelState& ps, cons
     float* zmax = S::depth_test(ps) && tt.block_zmax
                       ? tt.block_zmax + ((by - tt.y0) >> 3) * tt.block_zmax_stride + ((bx - tt.x0) >> 3)
                       : nullptr;
-    if (zmax && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
+    // With the stencil test, fragments failing the depth test still count.
+    if (zmax && !S::stencil(ps) && block_occluded(S::depth_func(ps), b.z_lo, *zmax)) return 0;
     static constexpr BlockVaryings kNone{};  // draws with varyings (Phong too) make no BlockRecords
     const std::uint64_t n = shade_block_any<V>(b.planes, kNone, ps, tt, bx, by, b.mask);
     if (zmax) update_zmax(S::depth_func(ps), S::depth_write(ps), n == 64, b.z_hi, *zmax);
@@ -240,7 +245,7 @@ std::uint64_t draw_triangle(const TriangleRecord& t, const AttributePlane* vp, c
                         // The float rounding of the block's z itself is part of the margin.
                         const double z_at = plane_value(t.z, double(bx) - t.origin_x, double(by) - t.origin_y);
                         zb = block_depth_bounds(t.z, z_at, std::abs(double(bp.v[BlockPlanes::kZ]) - z_at));
-                        if (block_occluded(depth_func, zb.lo, *zmax)) {
+                        if (!S::stencil(ps) && block_occluded(depth_func, zb.lo, *zmax)) {
                             for (int i = 0; i < 3; ++i) e0[i] += step_x[i] * kB;
                             continue;
                         }
@@ -313,7 +318,8 @@ DrawTrianglesFn select_blend(const KernelVariant& v) {
     switch (v.blend) {
         case BlendMode::Alpha: return select_depth<Smooth, Perspective, BlendMode::Alpha>(v);
         case BlendMode::Add: return select_depth<Smooth, Perspective, BlendMode::Add>(v);
-        case BlendMode::None: break;
+        case BlendMode::None:
+        case BlendMode::Factors: break;  // only the generic kernel blends with factors (kernel_variant)
     }
     return select_depth<Smooth, Perspective, BlendMode::None>(v);
 }
@@ -326,7 +332,8 @@ DrawTrianglesFn select_phong(const KernelVariant& v) {
     switch (v.blend) {
         case BlendMode::Alpha: return &draw_triangles<variant(BlendMode::Alpha)>;
         case BlendMode::Add: return &draw_triangles<variant(BlendMode::Add)>;
-        case BlendMode::None: break;
+        case BlendMode::None:
+        case BlendMode::Factors: break;  // generic kernel only
     }
     return &draw_triangles<variant(BlendMode::None)>;
 }

@@ -1,5 +1,7 @@
 #include "setup/draw_reject.h"
 
+#include "setup/viewport.h"
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -30,6 +32,10 @@ bool position_bounds(const Mesh& m, glm::dvec4& lo, glm::dvec4& hi) {
 
 }  // namespace
 
+bool draw_outside_viewport(const Draw& draw, int width, int height) {
+    return viewport_pixels(resolve_viewport(draw.state.viewport, width, height), width, height).empty();
+}
+
 bool draw_outside_scissor(const Draw& draw, int width, int height) {
     const Scissor& s = draw.state.scissor;
     if (!s.enabled) return false;
@@ -41,6 +47,7 @@ bool draw_outside_scissor(const Draw& draw, int width, int height) {
     glm::dvec4 lo, hi;
     if (m.vertex_count == 0 || !m.positions || !position_bounds(m, lo, hi)) return false;
     const glm::dmat4 mvp = glm::dmat4(draw.state.projection) * glm::dmat4(draw.state.view) * glm::dmat4(draw.state.model);
+    const Viewport vp = resolve_viewport(draw.state.viewport, width, height);
     double wx_lo = INFINITY, wx_hi = -INFINITY, wy_lo = INFINITY, wy_hi = -INFINITY;
     for (int c = 0; c < 16; ++c) {
         const glm::dvec4 p((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z,
@@ -49,7 +56,8 @@ bool draw_outside_scissor(const Draw& draw, int width, int height) {
         const double scale = std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z) + std::abs(clip.w);
         if (!(clip.w > kMargin * scale)) return false;  // the box reaches w <= 0: no window-space bound
         // x / w of every point of the mesh is a weighted average of the corners' x / w.
-        const double wx = (clip.x / clip.w + 1.0) * 0.5 * width, wy = (clip.y / clip.w + 1.0) * 0.5 * height;
+        const double wx = (clip.x / clip.w + 1.0) * 0.5 * vp.width + vp.x;
+        const double wy = (clip.y / clip.w + 1.0) * 0.5 * vp.height + vp.y;
         wx_lo = std::min(wx_lo, wx);
         wx_hi = std::max(wx_hi, wx);
         wy_lo = std::min(wy_lo, wy);

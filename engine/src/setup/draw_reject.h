@@ -17,11 +17,15 @@ namespace tessera::detail {
 // rejected here (their triangles must be counted as dropped).
 bool draw_outside_view(const Draw& draw);
 
+// True if the draw's viewport (DrawState::viewport) has no pixel inside a
+// width x height framebuffer (also when it is empty).
+bool draw_outside_viewport(const Draw& draw, int width, int height);
+
 // True if the draw's scissor is enabled and no pixel center of a
 // width x height framebuffer inside the scissor rectangle can be covered:
 // the rectangle misses the framebuffer (or is empty), or the window-space
 // box of the projected bounding-box corners (when all of them have w > 0)
-// misses it by more than a pixel.
+// misses it by more than a pixel (through the draw's viewport transform).
 bool draw_outside_scissor(const Draw& draw, int width, int height);
 
 }  // namespace tessera::detail

@@ -35,6 +35,13 @@ struct DrawSetup {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     BlendMode blend = BlendMode::None;
+    BlendFactor blend_src = BlendFactor::One, blend_dst = BlendFactor::Zero;
+    ColorMask color_mask;
+    bool logic_op_enabled = false;
+    LogicOp logic_op = LogicOp::Copy;
+    Stencil stencil;               // ref clamped to [0, 255]
+    PolygonOffset polygon_offset;  // fill only for triangle primitives
+    Viewport viewport;             // as DrawState's (-1: resolved per target by make_window_params)
 
     // Device knobs (DeviceOptions): screen-linear instead of perspective-
     // correct attributes; the snap grid (raster_limits.h).

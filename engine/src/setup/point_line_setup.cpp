@@ -48,7 +48,7 @@ WindowVertex to_xy(bool x_major, std::int64_t u, std::int64_t v, const WindowVer
 
 // The two triangles of quad q[0..3] (a convex quad, either winding), with
 // constant colors: records out[0 .. returned count).
-int emit_quad(const WindowVertex q[4], const float* color, const Viewport& vp, TriangleRecord* out) {
+int emit_quad(const WindowVertex q[4], const float* color, const WindowTransform& vp, TriangleRecord* out) {
     int n = 0;
     const float* colors[3] = {color, color, color};
     const WindowVertex tris[2][3] = {{q[0], q[1], q[2]}, {q[0], q[2], q[3]}};

@@ -2,6 +2,7 @@
 
 #include "setup/assembly.h"
 #include "setup/point_line_setup.h"
+#include "setup/viewport.h"
 #include "setup/window_vertices.h"
 
 #include <algorithm>
@@ -31,8 +32,12 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     PrimitiveContext ctx;
     ctx.draw = &draw;
     ctx.verts = &verts;
-    const WindowParams wp = make_window_params(draw.clip_plane_count, width, height, draw.subpixel_bits);
+    const WindowParams wp = make_window_params(draw.clip_plane_count, resolve_viewport(draw.viewport, width, height),
+                                               width, height, draw.subpixel_bits);
     ctx.viewport = wp.viewport;
+    ctx.viewport.polygon_offset = draw.polygon_offset.fill;
+    ctx.viewport.offset_factor = draw.polygon_offset.factor;
+    ctx.viewport.offset_units = draw.polygon_offset.units;
     ctx.clip_space = wp.clip_space;
     ctx.clip_space.varyings = verts.varyings.count;
     if (draw.scissor.enabled)

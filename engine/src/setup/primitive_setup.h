@@ -23,7 +23,7 @@ namespace tessera::detail {
 struct PrimitiveContext {
     const DrawSetup* draw = nullptr;
     const ShadedVertices* verts = nullptr;
-    Viewport viewport;
+    WindowTransform viewport;
     ClipSpace clip_space;
     bool two_sided = false;  // back-facing triangles take verts->back
     bool smooth = true;

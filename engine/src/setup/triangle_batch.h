@@ -42,7 +42,7 @@ struct TriangleBatchInputs {
     const float* clip_w = nullptr;        // ShadedVertices::clip[3]
     const float* const* front = nullptr;  // 4 channels
     const float* const* back = nullptr;   // 4 channels, with two_sided
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;   // the draw's pixel rectangle (Viewport)
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;   // the draw's pixel rectangle (WindowTransform)
     bool cull_front = false, cull_back = false;
     bool clockwise_front = false;  // FrontFace::CW
     bool two_sided = false, smooth = true, affine = false;

@@ -2,16 +2,18 @@
 
 #include "setup/block_planes.h"
 #include "setup/raster_limits.h"
+#include "setup/viewport.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <utility>
 
 namespace tessera::detail {
 
-Viewport make_viewport(int width, int height, int subpixel_bits) {
-    Viewport vp;
+WindowTransform make_window_transform(int width, int height, int subpixel_bits) {
+    WindowTransform vp;
     vp.subpixel_bits = subpixel_bits;
     vp.width = width;
     vp.height = height;
@@ -22,7 +24,21 @@ Viewport make_viewport(int width, int height, int subpixel_bits) {
     return vp;
 }
 
-void apply_scissor(Viewport& vp, int x, int y, int width, int height) {
+WindowTransform make_window_transform(const Viewport& viewport, int fb_width, int fb_height, int subpixel_bits) {
+    WindowTransform vp = make_window_transform(viewport.width, viewport.height, subpixel_bits);
+    vp.offset_x = float(viewport.x);
+    vp.offset_y = float(viewport.y);
+    vp.depth_near = viewport.depth_near;
+    vp.depth_scale = viewport.depth_far - viewport.depth_near;
+    const PixelRect r = viewport_pixels(viewport, fb_width, fb_height);
+    vp.x0 = r.x0;
+    vp.y0 = r.y0;
+    vp.x1 = r.x1;
+    vp.y1 = r.y1;
+    return vp;
+}
+
+void apply_scissor(WindowTransform& vp, int x, int y, int width, int height) {
     // In 64 bits: x + width may exceed INT_MAX.
     vp.x0 = int(std::clamp<std::int64_t>(x, vp.x0, vp.x1));
     vp.y0 = int(std::clamp<std::int64_t>(y, vp.y0, vp.y1));
@@ -84,11 +100,16 @@ AttributePlane constant_plane(float v) { return AttributePlane{v, 0.0, 0.0, 0.0f
 
 }  // namespace
 
-WindowVertex to_window(float x, float y, float z, float w, const Viewport& vp) {
+double polygon_offset_unit(float max_abs_z) {
+    const int e = max_abs_z >= FLT_MIN ? std::ilogb(max_abs_z) : std::ilogb(FLT_MIN);
+    return std::ldexp(1.0, e - 23);
+}
+
+WindowVertex to_window(float x, float y, float z, float w, const WindowTransform& vp) {
     // pipeline.md 6: x_w = (x_ndc + 1) * width/2, in float.
-    const float xw = (x / w + 1.0f) * vp.half_width;
-    const float yw = (y / w + 1.0f) * vp.half_height;
-    const float zw = (z / w + 1.0f) * 0.5f;
+    const float xw = (x / w + 1.0f) * vp.half_width + vp.offset_x;
+    const float yw = (y / w + 1.0f) * vp.half_height + vp.offset_y;
+    const float zw = ((z / w + 1.0f) * 0.5f) * vp.depth_scale + vp.depth_near;
     return WindowVertex{snap(xw, vp.subpixel_bits), snap(yw, vp.subpixel_bits), zw, w};
 }
 
@@ -103,7 +124,7 @@ EdgeFunction make_edge(std::int32_t px, std::int32_t py, std::int32_t qx, std::i
 }
 
 bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float* const colors_in[3],
-                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out,
+                    const float* flat_color, bool smooth, const WindowTransform& vp, TriangleRecord& out,
                     const float* const varyings_in[3], int varying_count, AttributePlane* varying_out) {
     WindowVertex v[3] = {v_in[0], v_in[1], v_in[2]};
     const float* colors[3] = {colors_in[0], colors_in[1], colors_in[2]};
@@ -156,6 +177,13 @@ bool setup_triangle(const WindowVertex v_in[3], std::int64_t area2, const float*
 
     const double z[3] = {v[0].z, v[1].z, v[2].z};
     out.z = make_plane(px, py, z, inv_area2);
+    if (vp.polygon_offset) {
+        // glPolygonOffset: the slope is the plane's own (the window z of the
+        // snapped vertices), per pixel.
+        const double slope = std::max(std::abs(out.z.ddx), std::abs(out.z.ddy));
+        const float max_abs_z = std::max({std::abs(v[0].z), std::abs(v[1].z), std::abs(v[2].z)});
+        out.z.v0 += double(vp.offset_factor) * slope + double(vp.offset_units) * polygon_offset_unit(max_abs_z);
+    }
 
     if (!smooth && varying_count == 0) {
         out.q = constant_plane(1.0f);

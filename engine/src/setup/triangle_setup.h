@@ -6,37 +6,59 @@
 #include "setup/raster_limits.h"
 #include "setup/triangle_record.h"
 
+#include <tessera/state.h>
+
 #include <cstdint>
 
 namespace tessera::detail {
 
-struct Viewport {
-    int width = 0, height = 0;
+// The viewport transform of a draw (DrawState::viewport, resolved) and the
+// pixels it may touch.
+struct WindowTransform {
+    int width = 0, height = 0;                    // the viewport's size
     float half_width = 0.0f, half_height = 0.0f;  // width / 2, height / 2 (exact in float)
+    float offset_x = 0.0f, offset_y = 0.0f;       // the viewport's corner (exact: |x| <= 2^24)
+    float depth_near = 0.0f, depth_scale = 1.0f;  // z_w = depth_near + depth_scale * (z_ndc + 1) / 2
     int subpixel_bits = kSubpixelBits;            // snap grid: 8, or 4 (DeviceOptions::subpixel_bits)
-    // The pixels a draw may touch: [x0, x1) x [y0, y1), the viewport or its
-    // intersection with the draw's scissor. Triangle boxes are clipped to it,
-    // so the scissor costs nothing per pixel.
+    // The pixels a draw may touch: [x0, x1) x [y0, y1), the viewport inside
+    // the framebuffer, intersected with the draw's scissor. Triangle boxes
+    // are clipped to it, so viewport and scissor cost nothing per pixel.
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    // Polygon offset (DrawState::polygon_offset, triangles only): setup_triangle
+    // adds factor * max depth slope + units * r to z (r: polygon_offset_unit).
+    bool polygon_offset = false;
+    float offset_factor = 0.0f, offset_units = 0.0f;
 };
 
-Viewport make_viewport(int width, int height, int subpixel_bits = kSubpixelBits);
+// The whole width x height framebuffer as viewport, depth range [0, 1].
+WindowTransform make_window_transform(int width, int height, int subpixel_bits = kSubpixelBits);
+// `viewport` (resolved: width, height >= 1; it must overlap the framebuffer,
+// so that |x|, |y| < 16384 and the guard band's bounds hold, raster_limits.h)
+// in a fb_width x fb_height framebuffer.
+WindowTransform make_window_transform(const Viewport& viewport, int fb_width, int fb_height,
+                                      int subpixel_bits = kSubpixelBits);
 // vp's pixel rectangle intersected with the scissor rectangle (x, y, w, h);
 // empty (x0 >= x1 or y0 >= y1) when they do not overlap.
-void apply_scissor(Viewport& vp, int x, int y, int width, int height);
+void apply_scissor(WindowTransform& vp, int x, int y, int width, int height);
 
 // A vertex after perspective division and snapping.
 struct WindowVertex {
     std::int32_t x, y;  // snapped: round_to_nearest_even((x_w - 0.5) * 256), pixel centers are integers * 256
                         // (4 subpixel bits: round_to_nearest_even((x_w - 0.5) * 16) * 16)
-    float z;            // z_w = (z_ndc + 1) / 2
+    float z;            // z_w = depth_near + depth_scale * ((z_ndc + 1) / 2)
     float w;            // clip w (> 0 after clipping)
 };
 
-// x_w = (x/w + 1) * width/2 etc., computed in float as pipeline.md 6 writes
-// it, then snapped as llvmpipe does. Precondition: w >= kMinW and the vertex
+// The minimum resolvable difference r of PolygonOffset (state.h) for a
+// triangle whose largest window |z| is max_abs_z: 2^(e - 23), e its exponent
+// (e of FLT_MIN for 0 and denormals).
+double polygon_offset_unit(float max_abs_z);
+
+// x_w = (x/w + 1) * width/2 + offset_x etc., computed in float as pipeline.md
+// 6 writes it (the offsets and depth range added after: with the defaults the
+// same bits), then snapped as llvmpipe does. Precondition: w >= kMinW and the vertex
 // within the guard band (raster_limits.h), so the snapped values fit.
-WindowVertex to_window(float x, float y, float z, float w, const Viewport& vp);
+WindowVertex to_window(float x, float y, float z, float w, const WindowTransform& vp);
 
 // Twice the signed area in snapped units (exact): > 0 counterclockwise.
 inline std::int64_t signed_area2(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
@@ -62,7 +84,7 @@ inline std::int64_t edge_at(const EdgeFunction& e, std::int64_t x, std::int64_t 
 // lies in one 8x8 block and no center in it is covered), in which case the
 // outputs are not usable.
 bool setup_triangle(const WindowVertex v[3], std::int64_t area2, const float* const colors[3],
-                    const float* flat_color, bool smooth, const Viewport& vp, TriangleRecord& out,
+                    const float* flat_color, bool smooth, const WindowTransform& vp, TriangleRecord& out,
                     const float* const varyings[3] = nullptr, int varying_count = 0,
                     AttributePlane* varying_out = nullptr);
 

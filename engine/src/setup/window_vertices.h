@@ -24,7 +24,7 @@ inline constexpr std::uint32_t kClipNonFinite = 1u << 31;
 static_assert(kClipTop < 31);
 
 struct WindowParams {
-    Viewport viewport;
+    WindowTransform viewport;
     ClipSpace clip_space;
 };
 
@@ -51,5 +51,10 @@ WindowVerticesFn window_vertices_for(SimdLevel level);
 // The parameters for a draw drawn into a width x height viewport, snapped
 // to subpixel_bits (DeviceOptions::subpixel_bits).
 WindowParams make_window_params(int clip_plane_count, int width, int height, int subpixel_bits = kSubpixelBits);
+// The same for `viewport` (resolved, overlapping the framebuffer: see
+// make_window_transform) in a fb_width x fb_height framebuffer: the guard
+// band is the viewport's.
+WindowParams make_window_params(int clip_plane_count, const Viewport& viewport, int fb_width, int fb_height,
+                                int subpixel_bits = kSubpixelBits);
 
 }  // namespace tessera::detail

@@ -64,7 +64,9 @@ void window_vertices(const WindowParams& p, std::size_t first, std::size_t count
 
     // to_window() of triangle_setup.cpp; vertices outside its precondition
     // get position (0, 0, 0, 1) instead, so no conversion overflows.
-    const VF hw(p.viewport.half_width), hh(p.viewport.half_height), one(1.0f), half(0.5f), zero(0.0f);
+    const WindowTransform& vp = p.viewport;
+    const VF hw(vp.half_width), hh(vp.half_height), one(1.0f), half(0.5f), zero(0.0f);
+    const VF ox(vp.offset_x), oy(vp.offset_y), depth_near(vp.depth_near), depth_scale(vp.depth_scale);
     for (std::size_t i = first; i < end; i += N) {
         const VI code = VI::loadu(reinterpret_cast<const std::int32_t*>(out.outcode) + i);
         const auto valid = simd::cmp_eq(code & VI(std::int32_t(kNeedsClip | kClipNonFinite)), VI(0));
@@ -72,9 +74,9 @@ void window_vertices(const WindowParams& p, std::size_t first, std::size_t count
         const VF y = select(valid, VF::loadu(out.clip[1] + i), zero);
         const VF z = select(valid, VF::loadu(out.clip[2] + i), zero);
         const VF w = select(valid, VF::loadu(out.clip[3] + i), one);
-        storeu(out.window_x + i, snap((x / w + one) * hw, p.viewport.subpixel_bits));
-        storeu(out.window_y + i, snap((y / w + one) * hh, p.viewport.subpixel_bits));
-        storeu(out.window_z + i, (z / w + one) * half);
+        storeu(out.window_x + i, snap((x / w + one) * hw + ox, vp.subpixel_bits));
+        storeu(out.window_y + i, snap((y / w + one) * hh + oy, vp.subpixel_bits));
+        storeu(out.window_z + i, ((z / w + one) * half) * depth_scale + depth_near);
     }
 }
 
