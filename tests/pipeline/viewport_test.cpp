@@ -109,9 +109,10 @@ TEST(Viewport, MayExceedTheFramebufferOnEverySide) {
     expect_rect(draw_one(device, p, 16, 12), 12, 0, 16, 3, kRed);
 }
 
-TEST(Viewport, WidePointsAndLinesAreCutToTheViewport) {
+TEST(Viewport, WidePointsReachBeyondIt) {
     // A 9-pixel point at the viewport's corner: its square reaches 4 pixels
-    // beyond the viewport, which llvmpipe (and tessera) does not draw.
+    // beyond the viewport, and GL (llvmpipe too) draws them: points are
+    // clipped by their center only.
     Device device;
     const glm::vec4 center{0.99f, 0.99f, 0.0f, 1.0f};
     Draw d;
@@ -122,9 +123,11 @@ TEST(Viewport, WidePointsAndLinesAreCutToTheViewport) {
     d.state.point_size = 9.0f;
     d.state.viewport = Viewport{4, 4, 20, 20};
     // x_w = 1.99 * 10 + 4 = 23.9: the square covers pixels 19..27 by the
-    // point rule, the viewport keeps 19..23.
-    const Framebuffer fb = draw_one(device, d, 32, 32);
-    expect_rect(fb, 19, 19, 24, 24, Rgba{255, 255, 255, 255});
+    // point rule.
+    expect_rect(draw_one(device, d, 32, 32), 19, 19, 28, 28, Rgba{255, 255, 255, 255});
+    // The viewport just off the framebuffer: the point still reaches into it.
+    d.state.viewport = Viewport{-20, -20, 20, 20};  // x_w = 1.99 * 10 - 20 = -0.1: pixels -5..3
+    expect_rect(draw_one(device, d, 32, 32), 0, 0, 4, 4, Rgba{255, 255, 255, 255});
 }
 
 TEST(Viewport, OffTheFramebufferOrEmptyDrawsNothing) {

@@ -102,8 +102,12 @@ struct ColorMask {
 ///   z_w = depth_near + (depth_far - depth_near) * (z + 1) / 2
 /// (in float, in that order: with the defaults the same bits as before
 /// viewports existed). The rectangle may extend beyond the framebuffer or
-/// lie off it; only pixels inside both the framebuffer and the viewport are
-/// drawn (also for wide points and lines, as llvmpipe scissors them). width
+/// lie off it. Triangles and lines draw only pixels inside both the
+/// framebuffer and the viewport (they are clipped to the view volume; a wide
+/// line is also cut across its width at the viewport's edge, where llvmpipe
+/// would draw its few pixels beyond); a wide point whose center is inside
+/// draws all its pixels, also beyond the viewport (OpenGL's rule, and
+/// llvmpipe's). width
 /// and height: -1 (both) means the whole framebuffer (x and y are then
 /// ignored); otherwise 0..16384 (GL_MAX_VIEWPORT_DIMS: the GL layer clamps
 /// to it; 0 draws nothing). depth_near and depth_far in [0, 1] (the GL
@@ -211,6 +215,8 @@ struct DrawState {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     BlendMode blend = BlendMode::None;
+    /// The GL ES 1.1 framebuffer stages below (blend factors to viewport)
+    /// have no key in the scene format yet: the GL layer sets them.
     BlendFactor blend_src = BlendFactor::One, blend_dst = BlendFactor::Zero;  ///< with BlendMode::Factors
     ColorMask color_mask{};
     bool logic_op_enabled = false;  ///< GL_COLOR_LOGIC_OP: logic_op replaces blending

@@ -33,7 +33,18 @@ bool position_bounds(const Mesh& m, glm::dvec4& lo, glm::dvec4& hi) {
 }  // namespace
 
 bool draw_outside_viewport(const Draw& draw, int width, int height) {
-    return viewport_pixels(resolve_viewport(draw.state.viewport, width, height), width, height).empty();
+    Viewport v = resolve_viewport(draw.state.viewport, width, height);
+    if (v.width == 0 || v.height == 0) return true;  // GL: nothing is drawn
+    if (draw.mesh.primitive == Primitive::Points) {
+        // Wide points reach up to half their size (at most 32 pixels,
+        // rounded up) beyond the viewport.
+        constexpr int kReach = 33;
+        v.x -= kReach;
+        v.y -= kReach;
+        v.width += 2 * kReach;
+        v.height += 2 * kReach;
+    }
+    return viewport_pixels(v, width, height).empty();
 }
 
 bool draw_outside_scissor(const Draw& draw, int width, int height) {

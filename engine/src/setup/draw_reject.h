@@ -17,8 +17,9 @@ namespace tessera::detail {
 // rejected here (their triangles must be counted as dropped).
 bool draw_outside_view(const Draw& draw);
 
-// True if the draw's viewport (DrawState::viewport) has no pixel inside a
-// width x height framebuffer (also when it is empty).
+// True if the draw's viewport (DrawState::viewport) is empty, or has no
+// pixel inside a width x height framebuffer (for points: no pixel within 33
+// pixels of it, the farthest a wide point reaches).
 bool draw_outside_viewport(const Draw& draw, int width, int height);
 
 // True if the draw's scissor is enabled and no pixel center of a

@@ -40,6 +40,16 @@ PrimitiveContext make_primitive_context(const DrawSetup& draw, const ShadedVerti
     ctx.viewport.offset_units = draw.polygon_offset.units;
     ctx.clip_space = wp.clip_space;
     ctx.clip_space.varyings = verts.varyings.count;
+    if (draw.primitives.primitive == Primitive::Points) {
+        // GL clips a point by its center, then draws all its pixels: a wide
+        // one may reach beyond the viewport (as on llvmpipe). Triangles and
+        // lines are clipped to the view volume (here: cut to the viewport,
+        // the same pixels; a wide line is cut across its width too, where GL
+        // would draw beyond the viewport).
+        ctx.viewport.x0 = ctx.viewport.y0 = 0;
+        ctx.viewport.x1 = width;
+        ctx.viewport.y1 = height;
+    }
     if (draw.scissor.enabled)
         apply_scissor(ctx.viewport, draw.scissor.x, draw.scissor.y, draw.scissor.width, draw.scissor.height);
     ctx.two_sided = draw.two_sided && verts.back[0] != nullptr;  // never with Phong (no back colors)
