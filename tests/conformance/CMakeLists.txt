@@ -37,3 +37,8 @@ add_executable(tessera-osmesa-render osmesa_render_main.cpp)
 target_link_libraries(tessera-osmesa-render PRIVATE tessera_osmesa_oracle tessera::scene
   OpenImageIO::OpenImageIO)
 tessera_warnings(tessera-osmesa-render)
+
+# GL ES 1.1's framebuffer stages (viewport, depth range, blend factors, color
+# mask, logic op, stencil, polygon offset) in scenes built in code.
+tessera_test(tessera_framebuffer_ops_conformance_test SOURCES framebuffer_ops_conformance_test.cpp
+  LIBS tessera_osmesa_oracle tessera::scene)

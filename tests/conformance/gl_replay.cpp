@@ -56,6 +56,38 @@ GLenum gl_compare(CompareFunc f) {
     return GL_ALWAYS;
 }
 
+GLenum gl_blend_factor(BlendFactor f) {
+    switch (f) {
+    case BlendFactor::Zero: return GL_ZERO;
+    case BlendFactor::One: return GL_ONE;
+    case BlendFactor::SrcColor: return GL_SRC_COLOR;
+    case BlendFactor::OneMinusSrcColor: return GL_ONE_MINUS_SRC_COLOR;
+    case BlendFactor::DstColor: return GL_DST_COLOR;
+    case BlendFactor::OneMinusDstColor: return GL_ONE_MINUS_DST_COLOR;
+    case BlendFactor::SrcAlpha: return GL_SRC_ALPHA;
+    case BlendFactor::OneMinusSrcAlpha: return GL_ONE_MINUS_SRC_ALPHA;
+    case BlendFactor::DstAlpha: return GL_DST_ALPHA;
+    case BlendFactor::OneMinusDstAlpha: return GL_ONE_MINUS_DST_ALPHA;
+    case BlendFactor::SrcAlphaSaturate: return GL_SRC_ALPHA_SATURATE;
+    }
+    return GL_ONE;
+}
+
+GLenum gl_stencil_op(StencilOp op) {
+    switch (op) {
+    case StencilOp::Keep: return GL_KEEP;
+    case StencilOp::Zero: return GL_ZERO;
+    case StencilOp::Replace: return GL_REPLACE;
+    case StencilOp::Incr: return GL_INCR;
+    case StencilOp::Decr: return GL_DECR;
+    case StencilOp::Invert: return GL_INVERT;
+    }
+    return GL_KEEP;
+}
+
+// GL_CLEAR .. GL_SET are consecutive in LogicOp's order.
+GLenum gl_logic_op(LogicOp op) { return GL_CLEAR + static_cast<GLenum>(op); }
+
 GLenum gl_primitive(PrimitiveKind p) {
     switch (p) {
     case PrimitiveKind::Triangles: return GL_TRIANGLES;
@@ -102,8 +134,14 @@ void setup_lights(const Scene& scene) {
     check_gl("setting up lights");
 }
 
-void setup_object_state(const Object& obj) {
+void setup_object_state(const Object& obj, int width, int height) {
     const DrawState& s = obj.state;
+    const Viewport& vp = s.viewport;
+    if (vp.width >= 0 && vp.height >= 0)
+        gl.Viewport(vp.x, vp.y, vp.width, vp.height);
+    else if (width > 0 && height > 0)
+        gl.Viewport(0, 0, width, height);
+    gl.DepthRange(vp.depth_near, vp.depth_far);
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadMatrixf(glm::value_ptr(s.projection));
     gl.MatrixMode(GL_MODELVIEW);
@@ -164,7 +202,22 @@ void setup_object_state(const Object& obj) {
         gl.Enable(GL_BLEND);
         gl.BlendFunc(GL_ONE, GL_ONE);
         break;
+    case BlendMode::Factors:
+        gl.Enable(GL_BLEND);
+        gl.BlendFunc(gl_blend_factor(s.blend_src), gl_blend_factor(s.blend_dst));
+        break;
     }
+    const ColorMask& cm = s.color_mask;
+    gl.ColorMask(cm.r, cm.g, cm.b, cm.a);
+    set_enabled(GL_COLOR_LOGIC_OP, s.logic_op_enabled);
+    gl.LogicOp(gl_logic_op(s.logic_op));
+    const Stencil& st = s.stencil;
+    set_enabled(GL_STENCIL_TEST, st.enabled);
+    gl.StencilFunc(gl_compare(st.func), st.ref, st.value_mask);
+    gl.StencilMask(st.write_mask);
+    gl.StencilOp(gl_stencil_op(st.fail), gl_stencil_op(st.depth_fail), gl_stencil_op(st.pass));
+    set_enabled(GL_POLYGON_OFFSET_FILL, s.polygon_offset.fill);
+    gl.PolygonOffset(s.polygon_offset.factor, s.polygon_offset.units);
     check_gl("setting up object state");
 }
 
@@ -216,7 +269,9 @@ void clear_frame(const Scene& scene) {
     const glm::vec4 cc = glm::clamp(scene.clear_color, 0.0f, 1.0f);
     gl.ClearColor(cc.r, cc.g, cc.b, cc.a);
     gl.ClearDepth(scene.clear_depth);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.StencilMask(0xFF);
+    gl.ClearStencil(0);  // tessera's owned stencil buffers and Frame::clear_stencil start at 0
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 std::vector<std::uint8_t> read_rgba8_top_down(int width, int height) {
@@ -227,17 +282,18 @@ std::vector<std::uint8_t> read_rgba8_top_down(int width, int height) {
     return flip_rows(bottom_up, height);
 }
 
-Fbo::Fbo(int w, int h) {
+Fbo::Fbo(int w, int h, bool with_stencil) {
     gl.GenFramebuffers(1, &fbo);
     gl.GenRenderbuffers(1, &color);
     gl.GenRenderbuffers(1, &depth);
     gl.BindRenderbuffer(GL_RENDERBUFFER, color);
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
     gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, with_stencil ? GL_DEPTH32F_STENCIL8 : GL_DEPTH_COMPONENT32F, w, h);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, with_stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                               GL_RENDERBUFFER, depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlReplayError("OSMesa: RGBA8 + DEPTH_COMPONENT32F framebuffer incomplete");
     check_gl("creating the framebuffer object");

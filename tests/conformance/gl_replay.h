@@ -27,14 +27,14 @@ namespace tessera::glreplay {
 
 #define TESSERA_GL_REPLAY_FUNCTIONS(X)                                                                 \
     X(AlphaFunc) X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BlendFunc) X(BufferData)      \
-    X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(ClearDepth) X(ClipPlane) X(Color4fv)           \
+    X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(ClearDepth) X(ClearStencil) X(ClipPlane) X(Color4fv)           \
     X(ColorMask) X(ColorMaterial) X(ColorPointer) X(CullFace) X(DeleteBuffers) X(DeleteFramebuffers)  \
     X(DeleteRenderbuffers) X(DepthFunc) X(DepthMask) X(DepthRange) X(Disable) X(DisableClientState)   \
     X(DrawArrays) X(DrawElements) X(Enable) X(EnableClientState) X(Finish) X(Fogf) X(Fogfv) X(Fogi)   \
     X(FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)      \
     X(GetError) X(GetString) X(LightModelfv) X(LightModeli) X(Lightf) X(Lightfv) X(LineWidth)         \
-    X(LoadMatrixf) X(Materialf) X(Materialfv) X(MatrixMode) X(Normal3f) X(NormalPointer)              \
-    X(PixelStorei) X(PointSize) X(ReadPixels) X(RenderbufferStorage) X(Scissor) X(ShadeModel)         \
+    X(LoadMatrixf) X(LogicOp) X(Materialf) X(Materialfv) X(MatrixMode) X(Normal3f) X(NormalPointer)              \
+    X(PixelStorei) X(PointSize) X(PolygonOffset) X(ReadPixels) X(RenderbufferStorage) X(Scissor) X(ShadeModel) X(StencilFunc) X(StencilMask) X(StencilOp)         \
     X(VertexPointer) X(Viewport)                                                                      \
     X(BindTexture) X(DeleteTextures) X(GenTextures) X(TexCoordPointer) X(TexEnvfv) X(TexEnvi)         \
     X(TexImage2D) X(TexParameteri)
@@ -59,7 +59,9 @@ void set_enabled(GLenum cap, bool on);
 void setup_lights(const scene::Scene& scene);
 // Matrices (modelview = view * model), clip planes, materials, shading,
 // culling, depth and blending of one object.
-void setup_object_state(const scene::Object& obj);
+// width, height: the framebuffer's size, for DrawState::viewport's -1 (the
+// whole framebuffer); 0 leaves GL's viewport as clear_frame set it.
+void setup_object_state(const scene::Object& obj, int width = 0, int height = 0);
 
 // An OSMesa context (RGBA, compatibility profile) made current on a
 // window-system buffer of the image's size, which only makes it current:
@@ -92,10 +94,11 @@ private:
 // depth cleared to the scene's.
 void clear_frame(const scene::Scene& scene);
 
-// A framebuffer object with tessera's formats: RGBA8 color, float depth.
+// A framebuffer object with tessera's formats: RGBA8 color, float depth,
+// and with_stencil an 8-bit stencil (GL_DEPTH32F_STENCIL8).
 struct Fbo {
     GLuint fbo = 0, color = 0, depth = 0;
-    Fbo(int w, int h);
+    Fbo(int w, int h, bool with_stencil = false);
     ~Fbo();
     Fbo(const Fbo&) = delete;
     Fbo& operator=(const Fbo&) = delete;

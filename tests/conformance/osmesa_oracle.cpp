@@ -190,13 +190,15 @@ std::vector<std::uint8_t> render_with_osmesa(const Scene& scene, const OsmesaOpt
     context.require_driver(options.driver);
 
     // Declared after the context: destroyed before it.
-    Fbo fbo(w, h);
+    bool stencil = false;  // only scenes that use it get a stencil buffer (as tessera's Framebuffer)
+    for (const Object& obj : scene.objects) stencil = stencil || obj.state.stencil.enabled;
+    Fbo fbo(w, h, stencil);
     clear_frame(scene);
     check_gl("clearing");
 
     setup_lights(scene);
     for (const Object& obj : scene.objects) {
-        setup_object_state(obj);
+        setup_object_state(obj, w, h);
         setup_object_extras(obj);
         const GLuint texture = setup_texture(obj);
         draw_mesh(obj.mesh, positions_for_gl(obj, scene));
