@@ -52,3 +52,7 @@ if(TARGET tessera-dump)
     TESSERA_DUMP_EXE="$<TARGET_FILE:tessera-dump>")
   add_dependencies(tessera_conformance_dump_file_test tessera-dump)
 endif()
+# GL ES 1.1's framebuffer stages (viewport, depth range, blend factors, color
+# mask, logic op, stencil, polygon offset) in scenes built in code.
+tessera_test(tessera_framebuffer_ops_conformance_test SOURCES framebuffer_ops_conformance_test.cpp
+  LIBS tessera_osmesa_oracle tessera::scene)

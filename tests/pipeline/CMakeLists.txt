@@ -38,3 +38,7 @@ foreach(misuse TEMPORARY_FRAME DROPPED_FENCE)
   set_tests_properties(${target} PROPERTIES LABELS unit RESOURCE_LOCK tessera_build_tree
     PASS_REGULAR_EXPRESSION "${TESSERA_MISUSE_DIAGNOSTIC_${misuse}}")
 endforeach()
+# GL ES 1.1's framebuffer stages: viewport, depth range, polygon offset,
+# blend factors, color mask, logic op, stencil.
+tessera_test(tessera_viewport_test SOURCES viewport_test.cpp LIBS tessera_engine)
+tessera_test(tessera_framebuffer_ops_test SOURCES framebuffer_ops_test.cpp LIBS tessera_engine)
