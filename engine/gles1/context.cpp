@@ -37,12 +37,22 @@ std::array<Light, kMaxLights> default_lights() {
 
 static_assert(int(CompareFunc::Always) == GL_ALWAYS - GL_NEVER);
 
-Context::Context(Device& device, Framebuffer& target) : device_(device), target_(target) {
+Context::Context(Device& device, Framebuffer* target, std::shared_ptr<ShareGroup> share)
+    : device_(device), target_(nullptr), share_(share ? std::move(share) : std::make_shared<ShareGroup>()) {
     const auto lights = default_lights();
     for (int i = 0; i < kMaxLights; ++i) lights_[i].light = lights[i];
     pending_ = std::make_unique<PendingFrame>();
     pending_->frame.clear = false;
-    scissor_ = Scissor{false, 0, 0, target.width(), target.height()};  // GL: the window's size
+    set_target(target);
+}
+
+void Context::set_target(Framebuffer* target) {
+    finish();
+    target_ = target;
+    if (target && !had_target_) {
+        had_target_ = true;
+        scissor_ = Scissor{scissor_.enabled, 0, 0, target->width(), target->height()};  // GL: the window's size
+    }
 }
 
 Context::~Context() {
@@ -56,7 +66,8 @@ Context::~Context() {
 void Context::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     if (w < 0 || h < 0) return set_error(GL_INVALID_VALUE);
     // tessera's viewport is the whole framebuffer (see the header).
-    if (x != 0 || y != 0 || w != target_.width() || h != target_.height()) return set_error(GL_INVALID_VALUE);
+    if (target_ && (x != 0 || y != 0 || w != target_->width() || h != target_->height()))
+        return set_error(GL_INVALID_VALUE);
 }
 
 void Context::matrix_mode(GLenum mode) {
@@ -258,10 +269,10 @@ void Context::blend_func(GLenum src, GLenum dst) {
 void Context::clear(GLbitfield mask) {
     if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x400 /* stencil: no stencil buffer */))
         return set_error(GL_INVALID_VALUE);
-    if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))) return;
+    if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) || !target_) return;
     const bool whole = scissor_.x <= 0 && scissor_.y <= 0 &&
-                       std::int64_t(scissor_.x) + scissor_.width >= target_.width() &&
-                       std::int64_t(scissor_.y) + scissor_.height >= target_.height();
+                       std::int64_t(scissor_.x) + scissor_.width >= target_->width() &&
+                       std::int64_t(scissor_.y) + scissor_.height >= target_->height();
     if (scissor_.enabled && !whole) return scissored_clear(mask);
     if (!pending_->frame.draws.empty()) submit_pending();
     Frame& f = pending_->frame;
@@ -476,7 +487,7 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
     d.state = current_state();
     if (texture_2d_) {
         // An incomplete texture draws as if texturing were off (GL ES 1.1 3.8.10).
-        TextureObject& tex = textures_.bound();
+        TextureObject& tex = *bound_texture_;
         storage->texture = tex.complete_texture();
         if (storage->texture) {
             TextureUnit& u = d.state.texture_unit;
@@ -525,8 +536,13 @@ void Context::draw_elements(GLenum mode, GLsizei count, GLenum type, const void*
 
 void Context::submit_pending() {
     if (pending_->frame.draws.empty() && !pending_->frame.clear) return;
+    if (!target_) {  // no framebuffer: draws and clears have nowhere to go
+        pending_ = std::make_unique<PendingFrame>();
+        pending_->frame.clear = false;
+        return;
+    }
     try {
-        pending_->fence = device_.submit(pending_->frame, target_);
+        pending_->fence = device_.submit(pending_->frame, *target_);
         in_flight_.push_back(std::move(pending_));
     } catch (const tessera::Error&) {
         set_error(GL_INVALID_OPERATION);
@@ -551,17 +567,26 @@ void Context::flush() { submit_pending(); }
 
 void Context::gen_textures(GLsizei n, GLuint* names) {
     if (n < 0) return set_error(GL_INVALID_VALUE);
-    if (names) textures_.gen(n, names);
+    if (names) share_->textures.gen(n, names);
 }
 
 void Context::delete_textures(GLsizei n, const GLuint* names) {
     if (n < 0) return set_error(GL_INVALID_VALUE);
-    if (names) textures_.remove(n, names);  // frames in flight keep their Texture (DrawStorage)
+    if (!names) return;
+    for (GLsizei i = 0; i < n; ++i) {
+        if (names[i] == 0) continue;  // silently ignored, as GL does
+        share_->textures.remove(names[i]);  // frames in flight keep their Texture (DrawStorage)
+        if (bound_texture_name_ == names[i]) {  // GL: deleting a bound texture binds 0
+            bound_texture_name_ = 0;
+            bound_texture_ = default_texture_;
+        }
+    }
 }
 
 void Context::bind_texture(GLenum target, GLuint name) {
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
-    textures_.bind(name);
+    bound_texture_name_ = name;
+    bound_texture_ = name == 0 ? default_texture_ : share_->textures.get_or_create(name);
 }
 
 void Context::pixel_store(GLenum pname, GLint param) {
@@ -582,7 +607,7 @@ void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLs
     if (level < 0 || level > kMaxLevel || width < 0 || height < 0 || border != 0) return set_error(GL_INVALID_VALUE);
     if (width > Texture::kMaxSize || height > Texture::kMaxSize) return set_error(GL_INVALID_VALUE);
     if (internal != tf) return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
-    TextureObject& tex = textures_.bound();
+    TextureObject& tex = *bound_texture_;
     if (tex.levels.size() <= std::size_t(level)) tex.levels.resize(std::size_t(level) + 1);
     TextureObject::Image& img = tex.levels[std::size_t(level)];
     img.defined = width > 0 && height > 0;
@@ -595,7 +620,7 @@ void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLs
 
 void Context::tex_parameter(GLenum target, GLenum pname, GLfloat param) {
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
-    TextureObject& tex = textures_.bound();
+    TextureObject& tex = *bound_texture_;
     const GLenum v = GLenum(GLint(param));
     switch (pname) {
         case GL_TEXTURE_MIN_FILTER:

@@ -18,8 +18,15 @@ namespace tessera::gles1 {
 
 class Context {
 public:
-    Context(Device& device, Framebuffer& target);
+    // target null: no default framebuffer; share: the group of the share context
+    // (null: a new group).
+    Context(Device& device, Framebuffer* target, std::shared_ptr<ShareGroup> share);
     ~Context();
+
+    Device& device() const { return device_; }
+    const std::shared_ptr<ShareGroup>& share_group() const { return share_; }
+    // Finishes the frames, then draws into `target` (see tessera/gles1.h).
+    void set_target(Framebuffer* target);
 
     void set_error(GLenum e) { if (error_ == GL_NO_ERROR) error_ = e; }
     GLenum take_error() { const GLenum e = error_; error_ = GL_NO_ERROR; return e; }
@@ -67,7 +74,7 @@ public:
     void gen_textures(GLsizei n, GLuint* names);
     void delete_textures(GLsizei n, const GLuint* names);
     void bind_texture(GLenum target, GLuint name);
-    GLboolean is_texture(GLuint name) const { return textures_.is_texture(name); }
+    GLboolean is_texture(GLuint name) const { return share_->textures.contains(name); }
     void pixel_store(GLenum pname, GLint param);
     void tex_image_2d(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border,
                       GLenum format, GLenum type, const void* pixels);
@@ -115,7 +122,8 @@ private:
     void reclaim(bool wait_all);
 
     Device& device_;
-    Framebuffer& target_;
+    Framebuffer* target_;
+    bool had_target_ = false;  // the first target sets viewport and scissor
     GLenum error_ = GL_NO_ERROR;
 
     GLenum mode_ = GL_MODELVIEW;
@@ -144,7 +152,10 @@ private:
     glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};
     ArrayPointer vertex_array_{}, normal_array_{}, color_array_{};
 
-    TextureObjects textures_;
+    std::shared_ptr<ShareGroup> share_;
+    std::shared_ptr<TextureObject> default_texture_ = std::make_shared<TextureObject>();  // name 0, per context
+    std::shared_ptr<TextureObject> bound_texture_ = default_texture_;
+    GLuint bound_texture_name_ = 0;
     bool texture_2d_ = false;  // glEnable(GL_TEXTURE_2D)
     ArrayPointer texcoord_array_{false, 4, GL_FLOAT, 0, nullptr};
     TextureEnv tex_env_ = TextureEnv::Modulate;

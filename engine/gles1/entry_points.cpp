@@ -18,7 +18,16 @@ void with_context(F&& f) {
 }
 }  // namespace
 
-Context* create_context(Device& device, Framebuffer& target) { return new Context(device, target); }
+Context* create_context(Device& device, Framebuffer& target) { return create_context(device, &target, nullptr); }
+
+Context* create_context(Device& device, Framebuffer* target, Context* share) {
+    if (share && &share->device() != &device) return nullptr;  // a share group lives on one device
+    try {
+        return new Context(device, target, share ? share->share_group() : nullptr);
+    } catch (const std::exception&) {
+        return nullptr;  // out of memory: no context
+    }
+}
 
 void destroy_context(Context* context) {
     if (t_current == context) t_current = nullptr;
@@ -27,6 +36,14 @@ void destroy_context(Context* context) {
 
 void make_current(Context* context) { t_current = context; }
 Context* current_context() { return t_current; }
+
+void set_target(Context* context, Framebuffer* target) {
+    if (context) context->set_target(target);
+}
+
+void finish(Context* context) {
+    if (context) context->finish();
+}
 
 }  // namespace tessera::gles1
 

@@ -66,26 +66,4 @@ std::shared_ptr<const Texture> TextureObject::complete_texture() {
     return built;
 }
 
-void TextureObjects::gen(GLsizei n, GLuint* names) {
-    for (GLsizei i = 0; i < n; ++i) {
-        while (objects_.count(next_name_) || next_name_ == 0) ++next_name_;
-        names[i] = next_name_;
-        objects_[next_name_];  // GL ES 1.1: a generated name is in use
-        ++next_name_;
-    }
-}
-
-void TextureObjects::remove(GLsizei n, const GLuint* names) {
-    for (GLsizei i = 0; i < n; ++i) {
-        if (names[i] == 0) continue;  // silently ignored, as GL does
-        objects_.erase(names[i]);
-        if (bound_ == names[i]) bound_ = 0;
-    }
-}
-
-void TextureObjects::bind(GLuint name) {
-    objects_[name];
-    bound_ = name;
-}
-
 }  // namespace tessera::gles1

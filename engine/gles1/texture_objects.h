@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace tessera::gles1 {
@@ -37,21 +38,56 @@ struct TextureObject {
     std::shared_ptr<const Texture> complete_texture();
 };
 
-class TextureObjects {
-public:
-    TextureObjects() { objects_[0];  }  // object 0: the default texture
+// A buffer object (glBindBuffer, glBufferData): bytes and the usage hint.
+struct BufferObject {
+    std::vector<std::uint8_t> data;
+    GLenum usage = GL_STATIC_DRAW;
+};
 
-    void gen(GLsizei n, GLuint* names);
-    void remove(GLsizei n, const GLuint* names);  // the bound name falls back to 0
-    bool is_texture(GLuint name) const { return name != 0 && objects_.count(name) != 0; }
-    void bind(GLuint name);  // creates the object on first bind
-    TextureObject& bound() { return objects_.at(bound_); }
-    GLuint bound_name() const { return bound_; }
+// The names of one kind of object in a share group (contexts created with a
+// share context see the same names). Objects are held by shared_ptr: a
+// context keeps its bound objects alive after another deletes their names,
+// as GL requires. Thread-safe: contexts of a group may be current on
+// different threads.
+template <class Object>
+class ObjectNames {
+public:
+    void gen(GLsizei n, GLuint* names) {
+        std::lock_guard lock(mutex_);
+        for (GLsizei i = 0; i < n; ++i) {
+            while (next_name_ == 0 || objects_.count(next_name_)) ++next_name_;
+            names[i] = next_name_;
+            objects_[next_name_] = std::make_shared<Object>();  // GL ES 1.1: a generated name is in use
+            ++next_name_;
+        }
+    }
+    // Names of 0 and unused names are silently ignored, as GL does.
+    void remove(GLuint name) {
+        std::lock_guard lock(mutex_);
+        objects_.erase(name);
+    }
+    bool contains(GLuint name) const {
+        std::lock_guard lock(mutex_);
+        return name != 0 && objects_.count(name) != 0;
+    }
+    // The object named `name` (created on first bind, as glBind* does).
+    std::shared_ptr<Object> get_or_create(GLuint name) {
+        std::lock_guard lock(mutex_);
+        auto& o = objects_[name];
+        if (!o) o = std::make_shared<Object>();
+        return o;
+    }
 
 private:
-    std::map<GLuint, TextureObject> objects_;
-    GLuint bound_ = 0;
+    mutable std::mutex mutex_;
+    std::map<GLuint, std::shared_ptr<Object>> objects_;
     GLuint next_name_ = 1;
+};
+
+// What contexts created with a share context have in common.
+struct ShareGroup {
+    ObjectNames<TextureObject> textures;
+    ObjectNames<BufferObject> buffers;
 };
 
 // GL's unpacking of glTexImage2D texels: format (GL_RGBA, GL_RGB,
