@@ -15,6 +15,8 @@ namespace {
 
 constexpr std::size_t kMaxModelviewDepth = 32;   // GL ES 1.1 requires at least 16
 constexpr std::size_t kMaxProjectionDepth = 4;   // ... and at least 2
+constexpr std::size_t kMaxTextureDepth = 4;      // ... and at least 2
+constexpr GLsizei kMaxViewportSize = 16384;      // GL_MAX_VIEWPORT_DIMS: the largest framebuffer
 
 glm::vec4 vec4_of(const GLfloat* p) { return {p[0], p[1], p[2], p[3]}; }
 
@@ -52,6 +54,8 @@ void Context::set_target(Framebuffer* target) {
     if (target && !had_target_) {
         had_target_ = true;
         scissor_ = Scissor{scissor_.enabled, 0, 0, target->width(), target->height()};  // GL: the window's size
+        viewport_[2] = target->width();
+        viewport_[3] = target->height();
     }
 }
 
@@ -65,13 +69,15 @@ Context::~Context() {
 
 void Context::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     if (w < 0 || h < 0) return set_error(GL_INVALID_VALUE);
-    // tessera's viewport is the whole framebuffer (see the header).
-    if (target_ && (x != 0 || y != 0 || w != target_->width() || h != target_->height()))
-        return set_error(GL_INVALID_VALUE);
+    // GL clamps the size to GL_MAX_VIEWPORT_DIMS.
+    viewport_[0] = x;
+    viewport_[1] = y;
+    viewport_[2] = std::min(w, kMaxViewportSize);
+    viewport_[3] = std::min(h, kMaxViewportSize);
 }
 
 void Context::matrix_mode(GLenum mode) {
-    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) return set_error(GL_INVALID_ENUM);
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) return set_error(GL_INVALID_ENUM);
     mode_ = mode;
 }
 
@@ -80,16 +86,18 @@ void Context::load_matrix(const glm::mat4& m) { top() = m; }
 void Context::mult_matrix(const glm::mat4& m) { top() = glm::mat4(glm::dmat4(top()) * glm::dmat4(m)); }
 
 void Context::push_matrix() {
-    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
-    const std::size_t max = mode_ == GL_MODELVIEW ? kMaxModelviewDepth : kMaxProjectionDepth;
-    if (stack.size() >= max) return set_error(GL_STACK_OVERFLOW);
-    stack.push_back(stack.back());
+    auto& s = stack();
+    const std::size_t max = mode_ == GL_MODELVIEW    ? kMaxModelviewDepth
+                            : mode_ == GL_PROJECTION ? kMaxProjectionDepth
+                                                     : kMaxTextureDepth;
+    if (s.size() >= max) return set_error(GL_STACK_OVERFLOW);
+    s.push_back(s.back());
 }
 
 void Context::pop_matrix() {
-    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
-    if (stack.size() <= 1) return set_error(GL_STACK_UNDERFLOW);
-    stack.pop_back();
+    auto& s = stack();
+    if (s.size() <= 1) return set_error(GL_STACK_UNDERFLOW);
+    s.pop_back();
 }
 
 void Context::light(GLenum which, GLenum pname, const GLfloat* p, int count) {
@@ -172,11 +180,13 @@ bool clamp_size(GLfloat size, float& out) {
 }  // namespace
 
 void Context::point_size(GLfloat size) {
-    if (!clamp_size(size, point_size_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(size, point_size_)) return set_error(GL_INVALID_VALUE);
+    requested_point_size_ = size;
 }
 
 void Context::line_width(GLfloat width) {
-    if (!clamp_size(width, line_width_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(width, line_width_)) return set_error(GL_INVALID_VALUE);
+    requested_line_width_ = width;
 }
 
 void Context::shade_model(GLenum mode) {
@@ -202,7 +212,17 @@ void Context::set_capability(GLenum cap, bool on) {
             color_material_ = on;
             if (on) color(current_color_);  // GL: the material tracks the current color at once
             break;
-        case GL_DITHER: break;  // no dithering: output is exact (pipeline.md 6)
+        case GL_DITHER: dither_ = on; break;
+        case GL_STENCIL_TEST: stencil_test_ = on; break;
+        case GL_COLOR_LOGIC_OP: color_logic_op_ = on; break;
+        case GL_POLYGON_OFFSET_FILL: polygon_offset_fill_ = on; break;
+        case GL_MULTISAMPLE: multisample_ = on; break;
+        case GL_SAMPLE_ALPHA_TO_COVERAGE: sample_alpha_to_coverage_ = on; break;
+        case GL_SAMPLE_ALPHA_TO_ONE: sample_alpha_to_one_ = on; break;
+        case GL_SAMPLE_COVERAGE: sample_coverage_ = on; break;
+        case GL_POINT_SMOOTH: point_smooth_ = on; break;
+        case GL_LINE_SMOOTH: line_smooth_ = on; break;
+        case GL_POINT_SPRITE_OES: point_sprite_ = on; break;
         case GL_TEXTURE_2D: texture_2d_ = on; break;
         case GL_FOG: fog_.enabled = on; break;
         case GL_ALPHA_TEST: alpha_test_.enabled = on; break;
@@ -222,7 +242,18 @@ GLboolean Context::is_enabled(GLenum cap) {
         case GL_NORMALIZE: return normalize_;
         case GL_RESCALE_NORMAL: return rescale_;
         case GL_COLOR_MATERIAL: return color_material_;
-        case GL_DITHER: return GL_FALSE;
+        case GL_DITHER: return dither_;
+        case GL_STENCIL_TEST: return stencil_test_;
+        case GL_COLOR_LOGIC_OP: return color_logic_op_;
+        case GL_POLYGON_OFFSET_FILL: return polygon_offset_fill_;
+        case GL_MULTISAMPLE: return multisample_;
+        case GL_SAMPLE_ALPHA_TO_COVERAGE: return sample_alpha_to_coverage_;
+        case GL_SAMPLE_ALPHA_TO_ONE: return sample_alpha_to_one_;
+        case GL_SAMPLE_COVERAGE: return sample_coverage_;
+        case GL_POINT_SMOOTH: return point_smooth_;
+        case GL_LINE_SMOOTH: return line_smooth_;
+        case GL_POINT_SPRITE_OES: return point_sprite_;
+        case GL_POINT_SIZE_ARRAY_OES: return point_size_array_.enabled;
         case GL_FOG: return fog_.enabled;
         case GL_ALPHA_TEST: return alpha_test_.enabled;
         case GL_SCISSOR_TEST: return scissor_.enabled;
@@ -259,15 +290,34 @@ void Context::depth_func(GLenum func) {
     if (!compare_func(func, depth_func_)) set_error(GL_INVALID_ENUM);
 }
 
+namespace {
+
+bool is_blend_factor(GLenum f, bool source) {
+    switch (f) {
+        case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+        case GL_ONE_MINUS_DST_ALPHA: return true;
+        case GL_DST_COLOR: case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA_SATURATE: return source;
+        case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: return !source;
+        default: return false;
+    }
+}
+
+}  // namespace
+
 void Context::blend_func(GLenum src, GLenum dst) {
-    if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) blend_mode_ = BlendMode::Alpha;
-    else if (src == GL_ONE && dst == GL_ONE) blend_mode_ = BlendMode::Add;
-    else if (src == GL_ONE && dst == GL_ZERO) blend_mode_ = BlendMode::None;
-    else set_error(GL_INVALID_ENUM);  // a pair tessera does not implement (see the header)
+    if (!is_blend_factor(src, true) || !is_blend_factor(dst, false)) return set_error(GL_INVALID_ENUM);
+    BlendMode mode;
+    if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) mode = BlendMode::Alpha;
+    else if (src == GL_ONE && dst == GL_ONE) mode = BlendMode::Add;
+    else if (src == GL_ONE && dst == GL_ZERO) mode = BlendMode::None;
+    else return set_error(GL_INVALID_ENUM);  // a valid pair the engine does not blend yet (README's GL ES table)
+    blend_src_ = src;
+    blend_dst_ = dst;
+    blend_mode_ = mode;
 }
 
 void Context::clear(GLbitfield mask) {
-    if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x400 /* stencil: no stencil buffer */))
+    if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
         return set_error(GL_INVALID_VALUE);
     if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) || !target_) return;
     const bool whole = scissor_.x <= 0 && scissor_.y <= 0 &&
@@ -318,66 +368,9 @@ void Context::client_state(GLenum array, bool on) {
         case GL_NORMAL_ARRAY: normal_array_.enabled = on; break;
         case GL_COLOR_ARRAY: color_array_.enabled = on; break;
         case GL_TEXTURE_COORD_ARRAY: texcoord_array_.enabled = on; break;
+        case GL_POINT_SIZE_ARRAY_OES: point_size_array_.enabled = on; break;
         default: set_error(GL_INVALID_ENUM);
     }
-}
-
-void Context::vertex_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
-    vertex_array_ = {vertex_array_.enabled, size, type, stride, p};
-}
-
-void Context::normal_pointer(GLenum type, GLsizei stride, const void* p) {
-    if (stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
-    normal_array_ = {normal_array_.enabled, 3, type, stride, p};
-}
-
-void Context::color_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size != 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);
-    color_array_ = {color_array_.enabled, size, type, stride, p};
-}
-
-bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& out) {
-    if (!vertex_array_.enabled || !vertex_array_.pointer) return false;
-    const auto* base = static_cast<const std::uint8_t*>(vertex_array_.pointer);
-    const std::size_t vstride = vertex_array_.stride ? vertex_array_.stride : vertex_array_.size * sizeof(float);
-    out.positions.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        std::memcpy(v, base + (first + i) * vstride, sizeof(float) * vertex_array_.size);
-        out.positions[i] = {v[0], v[1], v[2], v[3]};
-    }
-    if (normal_array_.enabled && normal_array_.pointer) {
-        const auto* nb = static_cast<const std::uint8_t*>(normal_array_.pointer);
-        const std::size_t nstride = normal_array_.stride ? normal_array_.stride : 3 * sizeof(float);
-        out.normals.resize(count);
-        for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.normals[i], nb + (first + i) * nstride, 3 * sizeof(float));
-    } else if (current_normal_ != glm::vec3(0.0f, 0.0f, 1.0f)) {
-        out.normals.assign(count, current_normal_);  // the engine's default normal is (0,0,1)
-    }
-    if (color_array_.enabled && color_array_.pointer) {
-        const auto* cb = static_cast<const std::uint8_t*>(color_array_.pointer);
-        const bool bytes = color_array_.type == GL_UNSIGNED_BYTE;
-        const std::size_t cstride = color_array_.stride ? color_array_.stride : (bytes ? 4 : 16);
-        out.colors.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint8_t* src = cb + (first + i) * cstride;
-            if (bytes) out.colors[i] = glm::vec4(src[0], src[1], src[2], src[3]) / 255.0f;
-            else std::memcpy(&out.colors[i], src, 4 * sizeof(float));
-        }
-    }
-    if (texture_2d_) {
-        out.texcoords.assign(count, glm::vec2(0.0f));  // GL's current texture coordinate
-        if (texcoord_array_.enabled && texcoord_array_.pointer) {
-            const auto* tb = static_cast<const std::uint8_t*>(texcoord_array_.pointer);
-            const std::size_t tstride = texcoord_array_.stride ? texcoord_array_.stride : texcoord_array_.size * sizeof(float);
-            for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.texcoords[i], tb + (first + i) * tstride, 2 * sizeof(float));
-        }
-    }
-    return true;
 }
 
 void Context::fog(GLenum pname, const GLfloat* p, int count) {
@@ -428,7 +421,7 @@ void Context::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 DrawState Context::current_state() const {
     DrawState s;
     s.model = modelview_.back();  // view stays identity: V * M == M exactly
-    s.projection = projection_.back();
+    s.projection = engine_projection();
     s.front_material = front_;
     s.back_material = back_;
     s.light_model = light_model_;
@@ -459,9 +452,42 @@ DrawState Context::current_state() const {
     s.fog = fog_;
     s.alpha_test = alpha_test_;
     s.scissor = scissor_;
+    if (target_ && (viewport_[0] != 0 || viewport_[1] != 0 || viewport_[2] != target_->width() ||
+                    viewport_[3] != target_->height())) {
+        // Outside the viewport GL has clipped: the engine scissors to it.
+        const int x0 = std::max(viewport_[0], scissor_.enabled ? scissor_.x : viewport_[0]);
+        const int y0 = std::max(viewport_[1], scissor_.enabled ? scissor_.y : viewport_[1]);
+        const std::int64_t x1 = std::min<std::int64_t>(std::int64_t(viewport_[0]) + viewport_[2],
+            scissor_.enabled ? std::int64_t(scissor_.x) + scissor_.width : std::int64_t(viewport_[0]) + viewport_[2]);
+        const std::int64_t y1 = std::min<std::int64_t>(std::int64_t(viewport_[1]) + viewport_[3],
+            scissor_.enabled ? std::int64_t(scissor_.y) + scissor_.height : std::int64_t(viewport_[1]) + viewport_[3]);
+        s.scissor = Scissor{true, x0, y0, int(std::max<std::int64_t>(0, x1 - x0)), int(std::max<std::int64_t>(0, y1 - y0))};
+    }
     s.point_size = point_size_;
     s.line_width = line_width_;
     return s;
+}
+
+// GL maps NDC to the viewport and depth range; the engine maps NDC to the
+// whole framebuffer and [0, 1]. The difference is an affine map of NDC,
+// applied to clip coordinates after GL's projection (exact bits when the
+// viewport is the whole framebuffer and the depth range [0, 1]).
+glm::mat4 Context::engine_projection() const {
+    const glm::mat4& p = projection_.back();
+    if (!target_) return p;
+    const float w = float(target_->width()), h = float(target_->height());
+    const float n = depth_range_[0], f = depth_range_[1];
+    if (viewport_[0] == 0 && viewport_[1] == 0 && viewport_[2] == target_->width() &&
+        viewport_[3] == target_->height() && n == 0.0f && f == 1.0f)
+        return p;
+    glm::dmat4 t(1.0);
+    t[0][0] = double(viewport_[2]) / w;
+    t[1][1] = double(viewport_[3]) / h;
+    t[2][2] = double(f) - double(n);
+    t[3][0] = (2.0 * viewport_[0] + viewport_[2]) / w - 1.0;
+    t[3][1] = (2.0 * viewport_[1] + viewport_[3]) / h - 1.0;
+    t[3][2] = double(f) + double(n) - 1.0;
+    return glm::mat4(t * glm::dmat4(p));
 }
 
 bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
@@ -485,6 +511,13 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         d.mesh.index_count = storage->indices.size();
     }
     d.state = current_state();
+    if (draw_window_quad_) {
+        d.state.model = d.state.projection = glm::mat4(1.0f);
+        d.state.lighting = false;
+        d.state.clip_plane_count = 0;
+        d.state.cull_face = CullFace::None;
+        d.state.scissor = scissor_;  // window coordinates: the viewport does not apply
+    }
     if (texture_2d_) {
         // An incomplete texture draws as if texturing were off (GL ES 1.1 3.8.10).
         TextureObject& tex = *bound_texture_;
@@ -504,34 +537,6 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
     pending_->frame.draws.push_back(d);
     pending_->storage.push_back(std::move(storage));
     return true;
-}
-
-void Context::draw_arrays(GLenum mode, GLint first, GLsizei count) {
-    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
-    if (first < 0 || count < 0) return set_error(GL_INVALID_VALUE);
-    auto storage = std::make_unique<DrawStorage>();
-    if (count == 0 || !copy_vertices(std::size_t(first), std::size_t(count), *storage)) return;
-    record(mode, std::move(storage));
-}
-
-void Context::draw_elements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
-    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
-    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
-        return set_error(GL_INVALID_ENUM);
-    if (count < 0) return set_error(GL_INVALID_VALUE);
-    if (count == 0 || !indices) return;
-    auto storage = std::make_unique<DrawStorage>();
-    storage->indices.resize(std::size_t(count));
-    for (GLsizei i = 0; i < count; ++i) {
-        switch (type) {
-            case GL_UNSIGNED_BYTE: storage->indices[i] = static_cast<const std::uint8_t*>(indices)[i]; break;
-            case GL_UNSIGNED_SHORT: storage->indices[i] = static_cast<const std::uint16_t*>(indices)[i]; break;
-            default: storage->indices[i] = static_cast<const std::uint32_t*>(indices)[i]; break;
-        }
-    }
-    const std::uint32_t max_index = *std::max_element(storage->indices.begin(), storage->indices.end());
-    if (!copy_vertices(0, std::size_t(max_index) + 1, *storage)) return;
-    record(mode, std::move(storage));
 }
 
 void Context::submit_pending() {
@@ -590,9 +595,9 @@ void Context::bind_texture(GLenum target, GLuint name) {
 }
 
 void Context::pixel_store(GLenum pname, GLint param) {
-    if (pname != GL_UNPACK_ALIGNMENT) return set_error(GL_INVALID_ENUM);  // GL_PACK_ALIGNMENT: no glReadPixels
+    if (pname != GL_UNPACK_ALIGNMENT && pname != GL_PACK_ALIGNMENT) return set_error(GL_INVALID_ENUM);
     if (param != 1 && param != 2 && param != 4 && param != 8) return set_error(GL_INVALID_VALUE);
-    unpack_alignment_ = param;
+    (pname == GL_UNPACK_ALIGNMENT ? unpack_alignment_ : pack_alignment_) = param;
 }
 
 void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
@@ -600,21 +605,28 @@ void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLs
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
     TextureFormat tf;
     if (!texture_format_of(format, tf)) return set_error(GL_INVALID_ENUM);
-    if (type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);  // packed 565/4444/5551: not supported
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT_5_6_5 && type != GL_UNSIGNED_SHORT_4_4_4_4 &&
+        type != GL_UNSIGNED_SHORT_5_5_5_1)
+        return set_error(GL_INVALID_ENUM);
     TextureFormat internal;
     if (!texture_format_of(GLenum(internalformat), internal)) return set_error(GL_INVALID_VALUE);
-    constexpr int kMaxLevel = 14;  // log2(Texture::kMaxSize)
-    if (level < 0 || level > kMaxLevel || width < 0 || height < 0 || border != 0) return set_error(GL_INVALID_VALUE);
+    if (level < 0 || level > kMaxTextureLevel || width < 0 || height < 0 || border != 0)
+        return set_error(GL_INVALID_VALUE);
     if (width > Texture::kMaxSize || height > Texture::kMaxSize) return set_error(GL_INVALID_VALUE);
-    if (internal != tf) return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
+    if (GLenum(internalformat) != format || !texel_type_matches(format, type))
+        return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
+    define_level(level, width, height, tf, unpack_texels(format, type, width, height, unpack_alignment_, pixels));
+}
+
+void Context::define_level(GLint level, int width, int height, TextureFormat format, std::vector<std::uint8_t> rgba) {
     TextureObject& tex = *bound_texture_;
     if (tex.levels.size() <= std::size_t(level)) tex.levels.resize(std::size_t(level) + 1);
     TextureObject::Image& img = tex.levels[std::size_t(level)];
     img.defined = width > 0 && height > 0;
     img.width = width;
     img.height = height;
-    img.format = tf;
-    img.rgba = unpack_texels(format, width, height, unpack_alignment_, pixels);
+    img.format = format;
+    img.rgba = std::move(rgba);
     tex.built_valid = false;
 }
 
@@ -658,6 +670,12 @@ void Context::tex_parameter(GLenum target, GLenum pname, GLfloat param) {
 }
 
 void Context::tex_env(GLenum target, GLenum pname, const GLfloat* p, int count) {
+    if (target == GL_POINT_SPRITE_OES) {  // stored: point sprites are not drawn yet (README)
+        if (pname != GL_COORD_REPLACE_OES) return set_error(GL_INVALID_ENUM);
+        if (p[0] != 0.0f && p[0] != 1.0f) return set_error(GL_INVALID_VALUE);
+        coord_replace_ = p[0] != 0.0f;
+        return;
+    }
     if (target != GL_TEXTURE_ENV) return set_error(GL_INVALID_ENUM);
     if (pname == GL_TEXTURE_ENV_COLOR) {
         if (count != 4) return set_error(GL_INVALID_ENUM);  // a vector: glTexEnvfv only
@@ -673,12 +691,6 @@ void Context::tex_env(GLenum target, GLenum pname, const GLfloat* p, int count) 
         case GL_BLEND: tex_env_ = TextureEnv::Blend; break;
         default: return set_error(GL_INVALID_ENUM);
     }
-}
-
-void Context::texcoord_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);  // GL_SHORT, GL_BYTE, GL_FIXED: not supported
-    texcoord_array_ = {texcoord_array_.enabled, size, type, stride, p};
 }
 
 void Context::finish() {

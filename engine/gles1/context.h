@@ -30,6 +30,7 @@ public:
 
     void set_error(GLenum e) { if (error_ == GL_NO_ERROR) error_ = e; }
     GLenum take_error() { const GLenum e = error_; error_ = GL_NO_ERROR; return e; }
+    GLenum peek_error() const { return error_; }
 
     void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
     void matrix_mode(GLenum mode);
@@ -82,14 +83,79 @@ public:
     void tex_env(GLenum target, GLenum pname, const GLfloat* params, int count);
     void texcoord_pointer(GLint size, GLenum type, GLsizei stride, const void* p);
 
+    // State without an engine feature yet is stored (and queried) here;
+    // README's GL ES table says which is effective (state.cpp).
+    void depth_range(GLfloat n, GLfloat f);
+    void clear_stencil(GLint s) { clear_stencil_ = s; }
+    void stencil_func(GLenum func, GLint ref, GLuint mask);
+    void stencil_op(GLenum fail, GLenum zfail, GLenum zpass);
+    void stencil_mask(GLuint mask) { stencil_write_mask_ = mask; }
+    void color_mask(bool r, bool g, bool b, bool a) { color_mask_ = {r, g, b, a}; }
+    void logic_op(GLenum op);
+    void polygon_offset(GLfloat factor, GLfloat units) { polygon_offset_factor_ = factor; polygon_offset_units_ = units; }
+    void sample_coverage(GLfloat value, bool invert);
+    void hint(GLenum target, GLenum mode);
+    void point_parameter(GLenum pname, const GLfloat* params, int count);
+    void active_texture(GLenum unit);
+    void client_active_texture(GLenum unit);
+    void multi_tex_coord(GLenum unit, const glm::vec4& st);
+    void point_size_pointer(GLenum type, GLsizei stride, const void* p);
+
+    // Buffer objects (arrays.cpp).
+    void gen_buffers(GLsizei n, GLuint* names);
+    void delete_buffers(GLsizei n, const GLuint* names);
+    void bind_buffer(GLenum target, GLuint name);
+    GLboolean is_buffer(GLuint name) const { return share_->buffers.contains(name); }
+    void buffer_data(GLenum target, GLsizeiptr size, const void* data, GLenum usage);
+    void buffer_sub_data(GLenum target, GLintptr offset, GLsizeiptr size, const void* data);
+    void get_buffer_parameter(GLenum target, GLenum pname, GLint* params);
+
+    // Queries (queries.cpp). Each get_* writes as many values as the state has.
+    void get_floats(GLenum pname, GLfloat* out);   // glGetFloatv; integers and enums exact
+    void get_integers(GLenum pname, GLint* out);   // glGetIntegerv (colors scaled as GL says)
+    void get_booleans(GLenum pname, GLboolean* out);
+    void get_pointer(GLenum pname, void** out);
+    const GLubyte* get_string(GLenum name);
+    void get_light(GLenum light, GLenum pname, GLfloat* out);
+    void get_material(GLenum face, GLenum pname, GLfloat* out);
+    void get_clip_plane(GLenum plane, GLfloat* out);
+    void get_tex_env(GLenum target, GLenum pname, GLfloat* out);
+    void get_tex_parameter(GLenum target, GLenum pname, GLint* out);
+    GLbitfield query_matrix(GLfixed* mantissa, GLint* exponent);
+    // The values of state variable `pname` (at most 16); false: not one.
+    // color: glGetIntegerv maps them from [0, 1] to the integer range.
+    bool query(GLenum pname, double* out, int& count, bool& color) const;
+
+    // Pixels (pixels.cpp).
+    void read_pixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels);
+    void tex_sub_image_2d(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
+                          GLenum type, const void* pixels);
+    void copy_tex_image_2d(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei w,
+                           GLsizei h, GLint border);
+    void copy_tex_sub_image_2d(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                               GLsizei w, GLsizei h);
+    void compressed_tex_image_2d(GLenum target, GLint level, GLenum internalformat, GLsizei w, GLsizei h,
+                                 GLint border, GLsizei size, const void* data);
+    void compressed_tex_sub_image_2d(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+                                     GLenum format, GLsizei size, const void* data);
+    void draw_tex(GLfloat x, GLfloat y, GLfloat z, GLfloat w, GLfloat h);  // OES_draw_texture
+    void tex_crop_rect(GLenum target, const GLint* rect);
+
 private:
     struct ArrayPointer {
         bool enabled = false;
         GLint size = 4;
         GLenum type = GL_FLOAT;
         GLsizei stride = 0;
-        const void* pointer = nullptr;
+        const void* pointer = nullptr;           // an offset into `buffer` when it is set
+        std::shared_ptr<BufferObject> buffer;    // GL_ARRAY_BUFFER bound at the gl*Pointer call
+        GLuint buffer_name = 0;
     };
+    // The first byte of `a`'s element 0 and the distance between elements, or
+    // null if the array has no data (a buffer too small reads as no array).
+    const std::uint8_t* array_base(const ArrayPointer& a, std::size_t& stride, std::size_t count) const;
+    void set_array(ArrayPointer& a, GLint size, GLenum type, GLsizei stride, const void* p);
+    std::shared_ptr<BufferObject>* buffer_binding(GLenum target);
     struct LightState {
         bool enabled = false;
         Light light;
@@ -113,7 +179,21 @@ private:
         Fence fence;
     };
 
-    glm::mat4& top() { return mode_ == GL_MODELVIEW ? modelview_.back() : projection_.back(); }
+    std::vector<glm::mat4>& stack() {
+        return mode_ == GL_MODELVIEW ? modelview_ : mode_ == GL_PROJECTION ? projection_ : texture_matrix_;
+    }
+    glm::mat4& top() { return stack().back(); }
+    // The projection the engine gets: GL's, followed by the viewport and
+    // depth range mapped into the whole framebuffer (the engine's viewport).
+    glm::mat4 engine_projection() const;
+    void draw_points_with_sizes(std::unique_ptr<DrawStorage> storage, std::vector<float> sizes);
+    std::vector<float> point_sizes(std::size_t first, std::size_t count);  // the point size array's
+    // Level `level` of the bound texture becomes width x height RGBA8 texels.
+    void define_level(GLint level, int width, int height, TextureFormat format, std::vector<std::uint8_t> rgba);
+    // The framebuffer's w x h pixels at (x, y) as RGBA8 rows, bottom first
+    // (outside the framebuffer: zeros); after finishing the frames.
+    std::vector<std::uint8_t> read_framebuffer(GLint x, GLint y, GLsizei w, GLsizei h);
+    static constexpr int kMaxTextureLevel = 14;  // log2(Texture::kMaxSize)
     bool record(GLenum mode, std::unique_ptr<DrawStorage> storage);
     bool copy_vertices(std::size_t first, std::size_t count, DrawStorage& out);
     DrawState current_state() const;
@@ -129,6 +209,7 @@ private:
     GLenum mode_ = GL_MODELVIEW;
     std::vector<glm::mat4> modelview_{glm::mat4(1.0f)};
     std::vector<glm::mat4> projection_{glm::mat4(1.0f)};
+    std::vector<glm::mat4> texture_matrix_{glm::mat4(1.0f)};
 
     std::array<LightState, kMaxLights> lights_{};
     Material front_{}, back_{};
@@ -157,10 +238,40 @@ private:
     std::shared_ptr<TextureObject> bound_texture_ = default_texture_;
     GLuint bound_texture_name_ = 0;
     bool texture_2d_ = false;  // glEnable(GL_TEXTURE_2D)
-    ArrayPointer texcoord_array_{false, 4, GL_FLOAT, 0, nullptr};
+    ArrayPointer texcoord_array_{false, 4, GL_FLOAT, 0, nullptr, nullptr, 0};
     TextureEnv tex_env_ = TextureEnv::Modulate;
     glm::vec4 tex_env_color_{0.0f};
     int unpack_alignment_ = 4;
+
+    GLint viewport_[4] = {0, 0, 0, 0};  // set with the first target
+    GLfloat depth_range_[2] = {0.0f, 1.0f};
+    bool stencil_test_ = false;
+    GLenum stencil_func_ = GL_ALWAYS;
+    GLint stencil_ref_ = 0, clear_stencil_ = 0;
+    GLuint stencil_value_mask_ = 0xFFFFFFFFu, stencil_write_mask_ = 0xFFFFFFFFu;
+    GLenum stencil_fail_ = GL_KEEP, stencil_zfail_ = GL_KEEP, stencil_zpass_ = GL_KEEP;
+    std::array<bool, 4> color_mask_{true, true, true, true};
+    bool color_logic_op_ = false;
+    GLenum logic_op_ = GL_COPY;
+    bool polygon_offset_fill_ = false;
+    GLfloat polygon_offset_factor_ = 0.0f, polygon_offset_units_ = 0.0f;
+    bool multisample_ = true, sample_alpha_to_coverage_ = false, sample_alpha_to_one_ = false;
+    bool sample_coverage_ = false, sample_coverage_invert_ = false;
+    GLfloat sample_coverage_value_ = 1.0f;
+    GLenum hint_perspective_ = GL_DONT_CARE, hint_point_smooth_ = GL_DONT_CARE, hint_line_smooth_ = GL_DONT_CARE;
+    GLenum hint_fog_ = GL_DONT_CARE, hint_generate_mipmap_ = GL_DONT_CARE;
+    bool point_smooth_ = false, line_smooth_ = false, point_sprite_ = false, coord_replace_ = false;
+    GLfloat point_size_min_ = 0.0f, point_size_max_ = 64.0f, point_fade_threshold_ = 1.0f;
+    glm::vec3 point_distance_attenuation_{1.0f, 0.0f, 0.0f};
+    GLfloat requested_point_size_ = 1.0f, requested_line_width_ = 1.0f;  // as given (glGet returns them)
+    GLenum blend_src_ = GL_ONE, blend_dst_ = GL_ZERO;
+    glm::vec4 current_texcoord_{0.0f, 0.0f, 0.0f, 1.0f};
+    int pack_alignment_ = 4;
+    bool draw_window_quad_ = false;  // draw_tex's quad: window coordinates, unlit
+    bool dither_ = true;  // stored: output is exact, never dithered (pipeline.md 6)
+    std::shared_ptr<BufferObject> array_buffer_, element_array_buffer_;
+    GLuint array_buffer_name_ = 0, element_array_buffer_name_ = 0;
+    ArrayPointer point_size_array_{false, 1, GL_FLOAT, 0, nullptr, nullptr, 0};
 
     std::unique_ptr<PendingFrame> pending_;
     std::deque<std::unique_ptr<PendingFrame>> in_flight_;

@@ -3,6 +3,9 @@
 #include "context.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace tessera::gles1 {
@@ -203,5 +206,201 @@ GLenum glGetError(void) {
     }
     return tessera::gles1::t_current->take_error();
 }
+
+}  // extern "C"
+
+// The rest of the Common profile and the extensions tessera lists; the
+// fixed-point forms are in fixed_point.cpp.
+extern "C" {
+
+void glActiveTexture(GLenum texture) { with_context([&](Context& c) { c.active_texture(texture); }); }
+void glClientActiveTexture(GLenum texture) { with_context([&](Context& c) { c.client_active_texture(texture); }); }
+void glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+    with_context([&](Context& c) { c.multi_tex_coord(target, {s, t, r, q}); });
+}
+void glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
+    with_context([&](Context& c) { c.color(glm::vec4(r, g, b, a) / 255.0f); });
+}
+void glDepthRangef(GLfloat n, GLfloat f) { with_context([&](Context& c) { c.depth_range(n, f); }); }
+void glClearStencil(GLint s) { with_context([&](Context& c) { c.clear_stencil(s); }); }
+void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+    with_context([&](Context& c) { c.stencil_func(func, ref, mask); });
+}
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+    with_context([&](Context& c) { c.stencil_op(fail, zfail, zpass); });
+}
+void glStencilMask(GLuint mask) { with_context([&](Context& c) { c.stencil_mask(mask); }); }
+void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    with_context([&](Context& c) { c.color_mask(r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE); });
+}
+void glLogicOp(GLenum opcode) { with_context([&](Context& c) { c.logic_op(opcode); }); }
+void glPolygonOffset(GLfloat factor, GLfloat units) { with_context([&](Context& c) { c.polygon_offset(factor, units); }); }
+void glSampleCoverage(GLfloat value, GLboolean invert) {
+    with_context([&](Context& c) { c.sample_coverage(value, invert != GL_FALSE); });
+}
+void glHint(GLenum target, GLenum mode) { with_context([&](Context& c) { c.hint(target, mode); }); }
+void glPointParameterf(GLenum pname, GLfloat param) {
+    with_context([&](Context& c) { c.point_parameter(pname, &param, 1); });
+}
+void glPointParameterfv(GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) {
+        if (params) c.point_parameter(pname, params, pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1);
+    });
+}
+void glPointSizePointerOES(GLenum type, GLsizei stride, const void* pointer) {
+    with_context([&](Context& c) { c.point_size_pointer(type, stride, pointer); });
+}
+void glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
+    with_context([&](Context& c) {
+        if (!params) return;
+        // GL_TEXTURE_ENV_COLOR as integers: the whole integer range is [0, 1].
+        GLfloat f[4] = {GLfloat(params[0]), 0, 0, 0};
+        if (pname == GL_TEXTURE_ENV_COLOR)
+            for (int i = 0; i < 4; ++i) f[i] = GLfloat(double(params[i]) / 2147483647.0);
+        c.tex_env(target, pname, f, pname == GL_TEXTURE_ENV_COLOR ? 4 : 1);
+    });
+}
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+    with_context([&](Context& c) {
+        if (!params) return;
+        if (pname == GL_TEXTURE_CROP_RECT_OES) {
+            const GLint crop[4] = {GLint(params[0]), GLint(params[1]), GLint(params[2]), GLint(params[3])};
+            return c.tex_crop_rect(target, crop);
+        }
+        c.tex_parameter(target, pname, params[0]);
+    });
+}
+void glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
+    with_context([&](Context& c) {
+        if (!params) return;
+        if (pname == GL_TEXTURE_CROP_RECT_OES) return c.tex_crop_rect(target, params);
+        c.tex_parameter(target, pname, GLfloat(params[0]));
+    });
+}
+
+void glGenBuffers(GLsizei n, GLuint* buffers) { with_context([&](Context& c) { c.gen_buffers(n, buffers); }); }
+void glDeleteBuffers(GLsizei n, const GLuint* buffers) {
+    with_context([&](Context& c) { c.delete_buffers(n, buffers); });
+}
+void glBindBuffer(GLenum target, GLuint buffer) { with_context([&](Context& c) { c.bind_buffer(target, buffer); }); }
+GLboolean glIsBuffer(GLuint buffer) {
+    GLboolean r = GL_FALSE;
+    with_context([&](Context& c) { r = c.is_buffer(buffer); });
+    return r;
+}
+void glBufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
+    with_context([&](Context& c) { c.buffer_data(target, size, data, usage); });
+}
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
+    with_context([&](Context& c) { c.buffer_sub_data(target, offset, size, data); });
+}
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
+    with_context([&](Context& c) { c.get_buffer_parameter(target, pname, params); });
+}
+
+void glGetBooleanv(GLenum pname, GLboolean* data) { with_context([&](Context& c) { c.get_booleans(pname, data); }); }
+void glGetFloatv(GLenum pname, GLfloat* data) { with_context([&](Context& c) { c.get_floats(pname, data); }); }
+void glGetIntegerv(GLenum pname, GLint* data) { with_context([&](Context& c) { c.get_integers(pname, data); }); }
+void glGetFixedv(GLenum pname, GLfixed* data) {
+    with_context([&](Context& c) {
+        double v[16];
+        int count = 0;
+        bool color = false;
+        if (!c.query(pname, v, count, color)) return c.set_error(GL_INVALID_ENUM);
+        for (int i = 0; data && i < count; ++i) {
+            const double f = std::clamp(v[i] * 65536.0, -2147483648.0, 2147483647.0);
+            data[i] = GLfixed(f);
+        }
+    });
+}
+void glGetPointerv(GLenum pname, void** params) { with_context([&](Context& c) { c.get_pointer(pname, params); }); }
+const GLubyte* glGetString(GLenum name) {
+    const GLubyte* r = nullptr;
+    with_context([&](Context& c) { r = c.get_string(name); });
+    return r;
+}
+void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+    with_context([&](Context& c) { c.get_light(light, pname, params); });
+}
+void glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+    with_context([&](Context& c) { c.get_material(face, pname, params); });
+}
+void glGetClipPlanef(GLenum plane, GLfloat* equation) {
+    with_context([&](Context& c) { c.get_clip_plane(plane, equation); });
+}
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
+    with_context([&](Context& c) { c.get_tex_env(target, pname, params); });
+}
+void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
+    with_context([&](Context& c) {
+        GLfloat f[4] = {0, 0, 0, 0};
+        const GLenum before = c.peek_error();
+        c.get_tex_env(target, pname, f);
+        if (!params || c.peek_error() != before) return;
+        if (pname == GL_TEXTURE_ENV_COLOR)
+            for (int i = 0; i < 4; ++i) params[i] = GLint(std::lround(double(f[i]) * 2147483647.0));
+        else params[0] = GLint(f[0]);
+    });
+}
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
+    with_context([&](Context& c) { c.get_tex_parameter(target, pname, params); });
+}
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
+    with_context([&](Context& c) {
+        GLint v[4] = {0, 0, 0, 0};
+        const GLenum before = c.peek_error();
+        c.get_tex_parameter(target, pname, v);
+        if (!params || c.peek_error() != before) return;
+        for (int i = 0; i < (pname == GL_TEXTURE_CROP_RECT_OES ? 4 : 1); ++i) params[i] = GLfloat(v[i]);
+    });
+}
+GLbitfield glQueryMatrixxOES(GLfixed* mantissa, GLint* exponent) {
+    GLbitfield r = 0xFFFF;  // without a context: every element "invalid"
+    with_context([&](Context& c) { r = c.query_matrix(mantissa, exponent); });
+    return r;
+}
+
+void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels) {
+    with_context([&](Context& c) { c.read_pixels(x, y, w, h, format, type, pixels); });
+}
+void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                     const void* pixels) {
+    with_context([&](Context& c) { c.tex_sub_image_2d(target, level, x, y, w, h, format, type, pixels); });
+}
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei w, GLsizei h,
+                      GLint border) {
+    with_context([&](Context& c) { c.copy_tex_image_2d(target, level, internalformat, x, y, w, h, border); });
+}
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei w,
+                         GLsizei h) {
+    with_context([&](Context& c) { c.copy_tex_sub_image_2d(target, level, xoffset, yoffset, x, y, w, h); });
+}
+void glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei w, GLsizei h, GLint border,
+                            GLsizei size, const void* data) {
+    with_context([&](Context& c) { c.compressed_tex_image_2d(target, level, internalformat, w, h, border, size, data); });
+}
+void glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
+                               GLsizei size, const void* data) {
+    with_context([&](Context& c) { c.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, size, data); });
+}
+
+// OES_draw_texture
+void glDrawTexfOES(GLfloat x, GLfloat y, GLfloat z, GLfloat w, GLfloat h) {
+    with_context([&](Context& c) { c.draw_tex(x, y, z, w, h); });
+}
+void glDrawTexfvOES(const GLfloat* v) { if (v) glDrawTexfOES(v[0], v[1], v[2], v[3], v[4]); }
+void glDrawTexiOES(GLint x, GLint y, GLint z, GLint w, GLint h) {
+    glDrawTexfOES(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w), GLfloat(h));
+}
+void glDrawTexivOES(const GLint* v) { if (v) glDrawTexiOES(v[0], v[1], v[2], v[3], v[4]); }
+void glDrawTexsOES(GLshort x, GLshort y, GLshort z, GLshort w, GLshort h) {
+    glDrawTexfOES(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w), GLfloat(h));
+}
+void glDrawTexsvOES(const GLshort* v) { if (v) glDrawTexsOES(v[0], v[1], v[2], v[3], v[4]); }
+void glDrawTexxOES(GLfixed x, GLfixed y, GLfixed z, GLfixed w, GLfixed h) {
+    constexpr GLfloat k = 1.0f / 65536.0f;
+    glDrawTexfOES(GLfloat(x) * k, GLfloat(y) * k, GLfloat(z) * k, GLfloat(w) * k, GLfloat(h) * k);
+}
+void glDrawTexxvOES(const GLfixed* v) { if (v) glDrawTexxOES(v[0], v[1], v[2], v[3], v[4]); }
 
 }  // extern "C"

@@ -26,6 +26,7 @@ struct TextureObject {
     TextureFilter mag_filter = TextureFilter::Linear;
     TextureWrap wrap_s = TextureWrap::Repeat, wrap_t = TextureWrap::Repeat;
     bool generate_mipmap = false;  // GL_GENERATE_MIPMAP
+    int crop[4] = {0, 0, 0, 0};    // GL_TEXTURE_CROP_RECT_OES (OES_draw_texture)
     // What draws sample; rebuilt when an image or the completeness changes.
     std::shared_ptr<const Texture> built;
     bool built_valid = false;
@@ -91,10 +92,15 @@ struct ShareGroup {
 };
 
 // GL's unpacking of glTexImage2D texels: format (GL_RGBA, GL_RGB,
-// GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA) with GL_UNSIGNED_BYTE, rows
-// padded to `alignment` bytes, to RGBA8 (luminance to RGB, missing alpha 1,
-// an alpha texture's RGB 0). Null pixels give zeros.
-std::vector<std::uint8_t> unpack_texels(GLenum format, int width, int height, int alignment, const void* pixels);
+// GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_BGRA_EXT) with
+// GL_UNSIGNED_BYTE, or the 16-bit types (GL_UNSIGNED_SHORT_5_6_5 with GL_RGB,
+// 4_4_4_4 and 5_5_5_1 with GL_RGBA), rows padded to `alignment` bytes, to
+// RGBA8 (luminance to RGB, missing alpha 1, an alpha texture's RGB 0). Null
+// pixels give zeros.
+std::vector<std::uint8_t> unpack_texels(GLenum format, GLenum type, int width, int height, int alignment,
+                                        const void* pixels);
 bool texture_format_of(GLenum format, TextureFormat& out);
+bool texel_type_matches(GLenum format, GLenum type);  // GL_INVALID_OPERATION if not
+std::size_t texel_bytes(GLenum format, GLenum type);
 
 }  // namespace tessera::gles1
