@@ -120,21 +120,7 @@ void glDepthMask(GLboolean flag) { with_context([&](Context& c) { c.depth_mask(f
 void glBlendFunc(GLenum s, GLenum d) { with_context([&](Context& c) { c.blend_func(s, d); }); }
 void glFogf(GLenum pname, GLfloat param) { with_context([&](Context& c) { c.fog(pname, &param, 1); }); }
 void glFogfv(GLenum pname, const GLfloat* params) { with_context([&](Context& c) { c.fog(pname, params, 4); }); }
-void glFogx(GLenum pname, GLfixed param) {
-    // GL_FOG_MODE takes the enum itself; the others are 16.16 fixed point.
-    const GLfloat f = pname == GL_FOG_MODE ? GLfloat(param) : GLfloat(param) / 65536.0f;
-    with_context([&](Context& c) { c.fog(pname, &f, 1); });
-}
-void glFogxv(GLenum pname, const GLfixed* params) {
-    GLfloat f[4] = {0, 0, 0, 0};
-    const int n = pname == GL_FOG_COLOR ? 4 : 1;
-    for (int k = 0; k < n; ++k) f[k] = pname == GL_FOG_MODE ? GLfloat(params[k]) : GLfloat(params[k]) / 65536.0f;
-    with_context([&](Context& c) { c.fog(pname, f, 4); });
-}
 void glAlphaFunc(GLenum func, GLclampf ref) { with_context([&](Context& c) { c.alpha_func(func, ref); }); }
-void glAlphaFuncx(GLenum func, GLclampx ref) {
-    with_context([&](Context& c) { c.alpha_func(func, GLfloat(ref) / 65536.0f); });
-}
 void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) { with_context([&](Context& c) { c.scissor(x, y, w, h); }); }
 void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
     with_context([&](Context& c) { c.clear_color({r, g, b, a}); });
