@@ -40,6 +40,7 @@ add_subdirectory(simd)
 add_subdirectory(engine)
 add_subdirectory(engine/scene)
 add_subdirectory(engine/gles1)
+add_subdirectory(engine/egl)
 include(TesseraInstall)
 include(TesseraDocs)
 

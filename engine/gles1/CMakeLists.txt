@@ -5,6 +5,9 @@ file(GLOB TESSERA_GLES1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 tessera_library(tessera_gles1 OUTPUT tessera_gles1 SOURCES ${TESSERA_GLES1_SOURCES})
 tessera_library_include(tessera_gles1 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_gles1_objects PUBLIC tessera_engine)
+# The Khronos headers declare gl* with GL_API, which is empty on Linux: with
+# hidden visibility nothing would be exported. Exported, as TESSERA_API is.
+target_compile_definitions(tessera_gles1_objects PRIVATE [[GL_API=__attribute__((visibility("default")))]])
 target_link_libraries(tessera_gles1 PUBLIC tessera_engine)
 if(TARGET tessera_gles1_shared)
   target_link_libraries(tessera_gles1_shared PUBLIC tessera_engine_shared)
