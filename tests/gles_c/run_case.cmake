@@ -1,0 +1,28 @@
+# ctest driver of one C harness test (README.md): runs the Mesa-linked
+# binary on Mesa (the reference), then the binary under test, and compares.
+#   -DREFERENCE=<binary linked against the system's libEGL/libGLESv1_CM>
+#   -DACTUAL=<binary to compare> [-DACTUAL_LIBRARY_PATH=<dir for LD_LIBRARY_PATH>]
+#   -DCOMPARE=<gles_c_compare> -DWORK_DIR=<scratch folder>
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR}/mesa ${WORK_DIR}/tessera)
+
+# Mesa: llvmpipe, no window system.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1
+                        ${REFERENCE} ${WORK_DIR}/mesa RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the reference run on Mesa failed (${rc})")
+endif()
+
+set(env)
+if(ACTUAL_LIBRARY_PATH)
+  set(env LD_LIBRARY_PATH=${ACTUAL_LIBRARY_PATH})
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${ACTUAL} ${WORK_DIR}/tessera RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the run on tessera failed (${rc})")
+endif()
+
+execute_process(COMMAND ${COMPARE} ${WORK_DIR}/mesa ${WORK_DIR}/tessera RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tessera's results differ from Mesa's")
+endif()
