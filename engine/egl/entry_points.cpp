@@ -483,21 +483,22 @@ EGLAPI EGLBoolean EGLAPIENTRY eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EG
             }
         }
         if (c->is_current() && c->current_thread != std::this_thread::get_id()) return fail(EGL_BAD_ACCESS);
-        // A surface current through another context is busy.
+        // A surface current with a context of another thread is busy (the
+        // calling thread's own context is about to let it go).
         for (const std::shared_ptr<Surface>& s : {draw_surface, read_surface}) {
-            if (s && s->current && c->draw != s && c->read != s) return fail(EGL_BAD_ACCESS);
+            if (s && s->bound && s->bound != t.context.get()) return fail(EGL_BAD_ACCESS);
         }
 
         if (t.context != c) release_current(t);
-        if (c->draw) c->draw->current = false;
-        if (c->read) c->read->current = false;
+        if (c->draw) c->draw->bound = nullptr;
+        if (c->read) c->read->bound = nullptr;
         if (c->draw != draw_surface) {
             tessera::gles1::set_target(c->gl, draw_surface ? draw_surface->framebuffer.get() : nullptr);
         }
         c->draw = draw_surface;
         c->read = read_surface;  // reads come from the draw surface (tessera/gles1.h)
-        if (draw_surface) draw_surface->current = true;
-        if (read_surface) read_surface->current = true;
+        if (draw_surface) draw_surface->bound = c.get();
+        if (read_surface) read_surface->bound = c.get();
         c->current_thread = std::this_thread::get_id();
         t.context = c;
         tessera::gles1::make_current(c->gl);

@@ -24,6 +24,7 @@
 namespace tessera::egl {
 
 class Display;
+struct Context;
 
 struct Surface {
     enum class Kind { Pbuffer, Window };
@@ -37,7 +38,7 @@ struct Surface {
     EGLint swap_behavior = EGL_BUFFER_PRESERVED;
     EGLint swap_interval = 1;
     EGLint mipmap_level = 0;
-    bool current = false;  // bound to a context current on some thread
+    Context* bound = nullptr;  // the context current (on some thread) with this surface
 };
 
 struct Context {

@@ -55,8 +55,8 @@ void release_current(ThreadState& thread) {
     gles1::finish(c.gl);
     gles1::make_current(nullptr);
     c.current_thread = {};
-    if (c.draw) c.draw->current = false;
-    if (c.read) c.read->current = false;
+    if (c.draw) c.draw->bound = nullptr;
+    if (c.read) c.read->bound = nullptr;
     thread.context.reset();
 }
 

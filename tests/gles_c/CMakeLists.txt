@@ -13,6 +13,8 @@ if(NOT SYSTEM_GLES_FOUND)
 endif()
 enable_language(C)
 find_package(Threads REQUIRED)
+find_package(X11)
+find_program(XVFB_RUN xvfb-run)
 
 add_executable(gles_c_compare compare.cpp)
 tessera_warnings(gles_c_compare)
@@ -27,15 +29,26 @@ foreach(harness gles_c_harness_mesa gles_c_harness_tessera)
   tessera_warnings(${harness})
 endforeach()
 
-# gles_c_test(<name>): <name>.c as <name>_mesa and <name>_tessera, and the
-# ctest cases gles_c.<name> (tessera-linked) and gles_c.<name>.dropin.
+# gles_c_test(<name> [X11]): <name>.c as <name>_mesa and <name>_tessera, and
+# the ctest cases gles_c.<name> (tessera-linked) and gles_c.<name>.dropin.
+# X11: the test opens windows; it runs under xvfb-run, Mesa on its X11 platform.
 function(gles_c_test name)
+  cmake_parse_arguments(T "X11" "" "" ${ARGN})
+  if(T_X11 AND (NOT X11_FOUND OR NOT XVFB_RUN))
+    return()
+  endif()
   foreach(impl mesa tessera)
     add_executable(${name}_${impl} ${name}.c)
     target_link_libraries(${name}_${impl} PRIVATE gles_c_harness_${impl})
+    if(T_X11)
+      target_link_libraries(${name}_${impl} PRIVATE X11::X11)
+    endif()
     tessera_warnings(${name}_${impl})
   endforeach()
   set(common -DREFERENCE=$<TARGET_FILE:${name}_mesa> -DCOMPARE=$<TARGET_FILE:gles_c_compare>)
+  if(T_X11)
+    list(APPEND common -DXVFB_RUN=${XVFB_RUN})
+  endif()
   add_test(NAME gles_c.${name}
     COMMAND ${CMAKE_COMMAND} ${common} -DACTUAL=$<TARGET_FILE:${name}_tessera>
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
@@ -50,3 +63,13 @@ gles_c_test(egl_configs)
 gles_c_test(egl_surfaces_contexts)
 gles_c_test(egl_threads)
 gles_c_test(gl_frames)
+gles_c_test(egl_x11_window X11)
+
+# Tests of tessera's own choices, run on tessera only.
+add_executable(egl_tessera_values egl_tessera_values.c)
+target_link_libraries(egl_tessera_values PRIVATE gles_c_harness_tessera)
+tessera_warnings(egl_tessera_values)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/runs/egl_tessera_values)
+add_test(NAME gles_c.egl_tessera_values
+  COMMAND egl_tessera_values ${CMAKE_CURRENT_BINARY_DIR}/runs/egl_tessera_values)
+set_tests_properties(gles_c.egl_tessera_values PROPERTIES LABELS "gles_c" TIMEOUT 120)

@@ -23,6 +23,8 @@ void tc_begin(int argc, char** argv) {
     }
 }
 
+const char* tc_output_dir(void) { return out_dir; }
+
 int tc_end(void) {
     if (values_file) fclose(values_file);
     values_file = NULL;

@@ -25,6 +25,8 @@ extern "C" {
 
 /* Checked once by tc_begin: the output folder. */
 void tc_begin(int argc, char** argv);
+/* The output folder (argv[1]). */
+const char* tc_output_dir(void);
 /* 0 on success: every tc_check passed. */
 int tc_end(void);
 
