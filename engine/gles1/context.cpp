@@ -304,38 +304,69 @@ bool is_blend_factor(GLenum f, bool source) {
 
 }  // namespace
 
+BlendFactor blend_factor_of(GLenum f) {
+    switch (f) {
+        case GL_ZERO: return BlendFactor::Zero;
+        case GL_SRC_COLOR: return BlendFactor::SrcColor;
+        case GL_ONE_MINUS_SRC_COLOR: return BlendFactor::OneMinusSrcColor;
+        case GL_DST_COLOR: return BlendFactor::DstColor;
+        case GL_ONE_MINUS_DST_COLOR: return BlendFactor::OneMinusDstColor;
+        case GL_SRC_ALPHA: return BlendFactor::SrcAlpha;
+        case GL_ONE_MINUS_SRC_ALPHA: return BlendFactor::OneMinusSrcAlpha;
+        case GL_DST_ALPHA: return BlendFactor::DstAlpha;
+        case GL_ONE_MINUS_DST_ALPHA: return BlendFactor::OneMinusDstAlpha;
+        case GL_SRC_ALPHA_SATURATE: return BlendFactor::SrcAlphaSaturate;
+        default: return BlendFactor::One;
+    }
+}
+
+StencilOp stencil_op_of(GLenum op) {
+    switch (op) {
+        case GL_ZERO: return StencilOp::Zero;
+        case GL_REPLACE: return StencilOp::Replace;
+        case GL_INCR: return StencilOp::Incr;
+        case GL_DECR: return StencilOp::Decr;
+        case GL_INVERT: return StencilOp::Invert;
+        default: return StencilOp::Keep;
+    }
+}
+
 void Context::blend_func(GLenum src, GLenum dst) {
     if (!is_blend_factor(src, true) || !is_blend_factor(dst, false)) return set_error(GL_INVALID_ENUM);
-    BlendMode mode;
-    if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) mode = BlendMode::Alpha;
-    else if (src == GL_ONE && dst == GL_ONE) mode = BlendMode::Add;
-    else if (src == GL_ONE && dst == GL_ZERO) mode = BlendMode::None;
-    else return set_error(GL_INVALID_ENUM);  // a valid pair the engine does not blend yet (README's GL ES table)
     blend_src_ = src;
     blend_dst_ = dst;
-    blend_mode_ = mode;
+    // The engine's specialized modes for the common pairs, its generic one for the others.
+    if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) blend_mode_ = BlendMode::Alpha;
+    else if (src == GL_ONE && dst == GL_ONE) blend_mode_ = BlendMode::Add;
+    else if (src == GL_ONE && dst == GL_ZERO) blend_mode_ = BlendMode::None;
+    else blend_mode_ = BlendMode::Factors;
 }
 
 void Context::clear(GLbitfield mask) {
     if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
         return set_error(GL_INVALID_VALUE);
-    if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)) || !target_) return;
-    const bool whole = scissor_.x <= 0 && scissor_.y <= 0 &&
+    if (!mask || !target_) return;
+    const bool whole = !scissor_.enabled || (scissor_.x <= 0 && scissor_.y <= 0 &&
                        std::int64_t(scissor_.x) + scissor_.width >= target_->width() &&
-                       std::int64_t(scissor_.y) + scissor_.height >= target_->height();
-    if (scissor_.enabled && !whole) return scissored_clear(mask);
+                       std::int64_t(scissor_.y) + scissor_.height >= target_->height());
+    // The engine's frame clear clears every buffer, unmasked: only when GL asks
+    // for exactly that; any other clear is a masked quad.
+    const bool all_color = (mask & GL_COLOR_BUFFER_BIT) && color_mask_ == std::array<bool, 4>{true, true, true, true};
+    const bool all_depth = !target_->depth() || ((mask & GL_DEPTH_BUFFER_BIT) && depth_write_);
+    const bool all_stencil = !target_->stencil() || ((mask & GL_STENCIL_BUFFER_BIT) && (stencil_write_mask_ & 0xFF) == 0xFF);
+    if (!whole || !all_color || !all_depth || !all_stencil) return masked_clear(mask);
     if (!pending_->frame.draws.empty()) submit_pending();
     Frame& f = pending_->frame;
     f.clear = true;
     f.clear_color = clear_color_;
     f.clear_depth = clear_depth_;
+    f.clear_stencil = std::uint8_t(clear_stencil_ & 0xFF);  // GL: masked to the buffer's bits
 }
 
-// GL clears only the scissor box: a quad over the framebuffer at the clear
-// depth, drawn in the box. The engine has no color mask: a depth-only clear
-// adds (0, 0, 0, 0) to the color (saturating add: unchanged), a color-only
-// clear does not write depth.
-void Context::scissored_clear(GLbitfield mask) {
+// GL clears only the scissor box, through the color, depth and stencil
+// write masks: a quad over the framebuffer at the clear depth, drawn in the
+// box with those masks.
+void Context::masked_clear(GLbitfield mask) {
     auto storage = std::make_unique<DrawStorage>();
     const float z = 2.0f * clear_depth_ - 1.0f;  // window depth (z + 1) / 2: the clear depth
     storage->positions = {{-1, -1, z, 1}, {1, -1, z, 1}, {1, 1, z, 1}, {-1, 1, z, 1}};
@@ -347,11 +378,16 @@ void Context::scissored_clear(GLbitfield mask) {
     d.mesh.index_count = storage->indices.size();
     d.state.lighting = false;
     const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0;
-    d.state.color = color ? clear_color_ : glm::vec4(0.0f);
-    d.state.blend = color ? BlendMode::None : BlendMode::Add;
+    d.state.color = clear_color_;
+    d.state.color_mask = color ? ColorMask{color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]}
+                               : ColorMask{false, false, false, false};
     d.state.depth_test = true;
     d.state.depth_func = CompareFunc::Always;
-    d.state.depth_write = (mask & GL_DEPTH_BUFFER_BIT) != 0;
+    d.state.depth_write = (mask & GL_DEPTH_BUFFER_BIT) != 0 && depth_write_;
+    if (mask & GL_STENCIL_BUFFER_BIT)
+        d.state.stencil = Stencil{true, CompareFunc::Always, clear_stencil_ & 0xFF, 0xFF,
+                                  std::uint8_t(stencil_write_mask_ & 0xFF), StencilOp::Replace, StencilOp::Replace,
+                                  StencilOp::Replace};
     d.state.scissor = scissor_;
     pending_->frame.draws.push_back(d);
     pending_->storage.push_back(std::move(storage));
@@ -421,7 +457,7 @@ void Context::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 DrawState Context::current_state() const {
     DrawState s;
     s.model = modelview_.back();  // view stays identity: V * M == M exactly
-    s.projection = engine_projection();
+    s.projection = projection_.back();
     s.front_material = front_;
     s.back_material = back_;
     s.light_model = light_model_;
@@ -449,45 +485,28 @@ DrawState Context::current_state() const {
     s.depth_func = depth_func_;
     s.depth_write = depth_write_;
     s.blend = blend_ ? blend_mode_ : BlendMode::None;
+    s.blend_src = blend_factor_of(blend_src_);
+    s.blend_dst = blend_factor_of(blend_dst_);
     s.fog = fog_;
     s.alpha_test = alpha_test_;
     s.scissor = scissor_;
-    if (target_ && (viewport_[0] != 0 || viewport_[1] != 0 || viewport_[2] != target_->width() ||
-                    viewport_[3] != target_->height())) {
-        // Outside the viewport GL has clipped: the engine scissors to it.
-        const int x0 = std::max(viewport_[0], scissor_.enabled ? scissor_.x : viewport_[0]);
-        const int y0 = std::max(viewport_[1], scissor_.enabled ? scissor_.y : viewport_[1]);
-        const std::int64_t x1 = std::min<std::int64_t>(std::int64_t(viewport_[0]) + viewport_[2],
-            scissor_.enabled ? std::int64_t(scissor_.x) + scissor_.width : std::int64_t(viewport_[0]) + viewport_[2]);
-        const std::int64_t y1 = std::min<std::int64_t>(std::int64_t(viewport_[1]) + viewport_[3],
-            scissor_.enabled ? std::int64_t(scissor_.y) + scissor_.height : std::int64_t(viewport_[1]) + viewport_[3]);
-        s.scissor = Scissor{true, x0, y0, int(std::max<std::int64_t>(0, x1 - x0)), int(std::max<std::int64_t>(0, y1 - y0))};
+    if (!target_ || viewport_[0] != 0 || viewport_[1] != 0 || viewport_[2] != target_->width() ||
+        viewport_[3] != target_->height() || depth_range_[0] != 0.0f || depth_range_[1] != 1.0f)
+        s.viewport = Viewport{viewport_[0], viewport_[1], viewport_[2], viewport_[3], depth_range_[0], depth_range_[1]};
+    s.color_mask = ColorMask{color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]};
+    s.logic_op_enabled = color_logic_op_;
+    s.logic_op = LogicOp(logic_op_ - GL_CLEAR);  // GL's order is tessera's
+    s.polygon_offset = PolygonOffset{polygon_offset_fill_, polygon_offset_factor_, polygon_offset_units_};
+    if (stencil_test_) {
+        CompareFunc f = CompareFunc::Always;
+        compare_func(stencil_func_, f);
+        s.stencil = Stencil{true, f, stencil_ref_, std::uint8_t(stencil_value_mask_ & 0xFF),
+                            std::uint8_t(stencil_write_mask_ & 0xFF), stencil_op_of(stencil_fail_),
+                            stencil_op_of(stencil_zfail_), stencil_op_of(stencil_zpass_)};
     }
     s.point_size = point_size_;
     s.line_width = line_width_;
     return s;
-}
-
-// GL maps NDC to the viewport and depth range; the engine maps NDC to the
-// whole framebuffer and [0, 1]. The difference is an affine map of NDC,
-// applied to clip coordinates after GL's projection (exact bits when the
-// viewport is the whole framebuffer and the depth range [0, 1]).
-glm::mat4 Context::engine_projection() const {
-    const glm::mat4& p = projection_.back();
-    if (!target_) return p;
-    const float w = float(target_->width()), h = float(target_->height());
-    const float n = depth_range_[0], f = depth_range_[1];
-    if (viewport_[0] == 0 && viewport_[1] == 0 && viewport_[2] == target_->width() &&
-        viewport_[3] == target_->height() && n == 0.0f && f == 1.0f)
-        return p;
-    glm::dmat4 t(1.0);
-    t[0][0] = double(viewport_[2]) / w;
-    t[1][1] = double(viewport_[3]) / h;
-    t[2][2] = double(f) - double(n);
-    t[3][0] = (2.0 * viewport_[0] + viewport_[2]) / w - 1.0;
-    t[3][1] = (2.0 * viewport_[1] + viewport_[3]) / h - 1.0;
-    t[3][2] = double(f) + double(n) - 1.0;
-    return glm::mat4(t * glm::dmat4(p));
 }
 
 bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
@@ -516,7 +535,7 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         d.state.lighting = false;
         d.state.clip_plane_count = 0;
         d.state.cull_face = CullFace::None;
-        d.state.scissor = scissor_;  // window coordinates: the viewport does not apply
+        d.state.viewport = Viewport{};  // window coordinates: the whole framebuffer
     }
     if (texture_2d_) {
         // An incomplete texture draws as if texturing were off (GL ES 1.1 3.8.10).

@@ -16,6 +16,10 @@
 
 namespace tessera::gles1 {
 
+// GL enums to the engine's (GL_ONE and GL_KEEP for anything else).
+BlendFactor blend_factor_of(GLenum factor);
+StencilOp stencil_op_of(GLenum op);
+
 class Context {
 public:
     // target null: no default framebuffer; share: the group of the share context
@@ -183,9 +187,6 @@ private:
         return mode_ == GL_MODELVIEW ? modelview_ : mode_ == GL_PROJECTION ? projection_ : texture_matrix_;
     }
     glm::mat4& top() { return stack().back(); }
-    // The projection the engine gets: GL's, followed by the viewport and
-    // depth range mapped into the whole framebuffer (the engine's viewport).
-    glm::mat4 engine_projection() const;
     void draw_points_with_sizes(std::unique_ptr<DrawStorage> storage, std::vector<float> sizes);
     std::vector<float> point_sizes(std::size_t first, std::size_t count);  // the point size array's
     // Level `level` of the bound texture becomes width x height RGBA8 texels.
@@ -198,7 +199,7 @@ private:
     bool copy_vertices(std::size_t first, std::size_t count, DrawStorage& out);
     DrawState current_state() const;
     void submit_pending();
-    void scissored_clear(GLbitfield mask);
+    void masked_clear(GLbitfield mask);
     void reclaim(bool wait_all);
 
     Device& device_;

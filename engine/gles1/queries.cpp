@@ -232,7 +232,7 @@ bool Context::query(GLenum pname, double* out, int& count, bool& color) const {
         case GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES: v.put({double(GL_RGBA)}); break;
         case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: v.put({target_ ? 8.0 : 0.0}); break;
         case GL_DEPTH_BITS: v.put({target_ && target_->depth() ? 24.0 : 0.0}); break;  // 32-bit float, >= 24 bits
-        case GL_STENCIL_BITS: v.put({0.0}); break;
+        case GL_STENCIL_BITS: v.put({target_ && target_->stencil() ? 8.0 : 0.0}); break;
         case GL_SAMPLE_BUFFERS: case GL_SAMPLES: v.put({0.0}); break;
         default:
             if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) { v.put({b(lights_[pname - GL_LIGHT0].enabled)}); break; }

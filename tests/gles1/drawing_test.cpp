@@ -314,3 +314,55 @@ TEST(Gles1Native, ShareGroupsShareTexturesAndBuffersAndSurfacelessContextsDrawNo
 }
 
 }  // namespace
+
+namespace {
+
+// Stencil through the GL calls on an 8-bit stencil buffer: a masked clear,
+// a quad that marks the stencil, then a quad drawn only where it is marked.
+TEST(Gles1Stencil, StencilFuncOpMaskAndClearDraw) {
+    tessera::Device device;
+    tessera::Framebuffer fb(16, 16, true, tessera::PixelFormat::RGBA8, true);
+    tessera::gles1::Context* ctx = tessera::gles1::create_context(device, fb);
+    tessera::gles1::make_current(ctx);
+    GLint bits = 0;
+    glGetIntegerv(GL_STENCIL_BITS, &bits);
+    EXPECT_EQ(bits, 8);
+    glClearStencil(0x1F3);  // masked to the buffer's 8 bits: 0xF3
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glFinish();
+    EXPECT_EQ(fb.stencil()[0], 0xF3);
+    glStencilMask(0x0F);  // a masked clear keeps the high bits
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glFinish();
+    EXPECT_EQ(fb.stencil()[5], 0xF0);
+
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+    glStencilFunc(GL_ALWAYS, 7, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    const GLfloat left[] = {-1, -1, 0, -1, 0, 1, -1, 1};  // the left half
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, left);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 7, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    const GLfloat all[] = {-1, -1, 1, -1, 1, 1, -1, 1};
+    glVertexPointer(2, GL_FLOAT, 0, all);
+    glColor4f(0, 1, 0, 1);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glFinish();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    const auto at = [&](int x, int y) { return fb.color_row(y)[4 * x + 1]; };
+    EXPECT_EQ(at(3, 8), 255);  // marked: drawn
+    EXPECT_EQ(at(12, 8), 0);   // unmarked: the stencil test failed
+    EXPECT_EQ(fb.stencil()[8 * 16 + 3], 8);      // 7, incremented by the pass
+    EXPECT_EQ(fb.stencil()[8 * 16 + 12], 0xF0);  // kept
+    tessera::gles1::make_current(nullptr);
+    tessera::gles1::destroy_context(ctx);
+}
+
+}  // namespace

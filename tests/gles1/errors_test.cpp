@@ -51,7 +51,7 @@ TEST_F(Gles1, InvalidValuesAreRejectedAndChangeNothing) {
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
     glClear(0x80000000u);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
-    glBlendFunc(GL_ONE, GL_SRC_ALPHA);  // a pair tessera does not implement
+    glBlendFunc(GL_SRC_COLOR, GL_ZERO);  // GL_SRC_COLOR is a destination factor only
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
 }
 

@@ -251,6 +251,61 @@ static void textures(void) {
     glDeleteTextures(3, tex);
 }
 
+/* Every blend factor pair class, the color mask, logic op and polygon
+ * offset, in one frame of strips. */
+static void framebuffer_ops(void) {
+    reset();
+    static const GLenum src[] = {GL_ZERO, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA_SATURATE, GL_DST_ALPHA,
+                                 GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_SRC_ALPHA};
+    static const GLenum dst[] = {GL_SRC_COLOR, GL_ZERO, GL_ONE_MINUS_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA,
+                                 GL_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA};
+    static const GLfloat background[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    static const GLubyte ramp[] = {40, 90, 200, 120, 220, 60, 30, 250, 40, 90, 200, 120, 220, 60, 30, 250};
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, ramp);
+    glVertexPointer(2, GL_FLOAT, 0, background);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glEnable(GL_BLEND);
+    for (int k = 0; k < 8; ++k) {
+        const GLfloat x0 = -1.0f + 0.25f * (float)k, x1 = x0 + 0.25f;
+        const GLfloat bar[] = {x0, -1, x1, -1, x0, 0.3f, x1, 0.3f};
+        glBlendFunc(src[k], dst[k]);
+        glColor4f(0.9f, 0.5f * (float)(k % 3), 0.3f, 0.25f + 0.09f * (float)k);
+        glVertexPointer(2, GL_FLOAT, 0, bar);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+    glDisable(GL_BLEND);
+    static const GLfloat top[] = {-1, 0.4f, 0, 0.4f, -1, 1, 0, 1};
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    glColor4f(1, 1, 0, 0);
+    glVertexPointer(2, GL_FLOAT, 0, top);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    static const GLfloat top_right[] = {0, 0.4f, 1, 0.4f, 0, 1, 1, 1};
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    glColor4f(1, 0.5f, 0, 1);
+    glVertexPointer(2, GL_FLOAT, 0, top_right);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_COLOR_LOGIC_OP);
+    /* Polygon offset: a coplanar quad pushed behind loses the depth test. */
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    static const GLfloat mid[] = {-0.5f, -0.5f, 0.1f, 0.5f, -0.5f, 0.3f, -0.5f, 0.5f, 0.1f, 0.5f, 0.5f, 0.3f};
+    glVertexPointer(3, GL_FLOAT, 0, mid);
+    glColor4f(0, 0, 1, 1);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 4.0f);
+    glColor4f(1, 1, 1, 1);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_DEPTH_TEST);
+    tc_check_gl_error(GL_NO_ERROR);
+    tc_frame("blend_factors_color_mask_logic_op_polygon_offset", W, H);
+}
+
 static void read_pixels(void) {
     reset();
     glEnable(GL_SCISSOR_TEST);
@@ -274,6 +329,7 @@ int main(int argc, char** argv) {
     array_types();
     viewport_depth_range();
     textures();
+    framebuffer_ops();
     read_pixels();
     return tc_end();
 }
