@@ -366,3 +366,34 @@ TEST(Gles1Stencil, StencilFuncOpMaskAndClearDraw) {
 }
 
 }  // namespace
+
+namespace {
+
+class Gles1Clear : public gles1_test::GlContextTest {};
+
+// glClear clears only the buffers named in its mask, through the write masks.
+TEST_F(Gles1Clear, ClearsOnlyTheNamedBuffersThroughTheWriteMasks) {
+    glClearColor(1, 0, 0, 1);
+    glClearDepthf(0.25f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearColor(0, 1, 0, 1);
+    glClearDepthf(0.75f);
+    glClear(GL_DEPTH_BUFFER_BIT);  // the color stays red
+    glFinish();
+    EXPECT_EQ(pixel(5, 5), (std::array<std::uint8_t, 4>{255, 0, 0, 255}));
+    EXPECT_EQ(depth(5, 5), 0.75f);
+    glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+    glClearColor(0, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);  // only green and alpha written
+    glFinish();
+    EXPECT_EQ(pixel(5, 5), (std::array<std::uint8_t, 4>{255, 255, 0, 255}));
+    EXPECT_EQ(depth(5, 5), 0.75f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    glClear(GL_DEPTH_BUFFER_BIT);  // the depth mask applies to glClear
+    glFinish();
+    EXPECT_EQ(depth(5, 5), 0.75f);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace

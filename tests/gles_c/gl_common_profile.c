@@ -306,6 +306,22 @@ static void framebuffer_ops(void) {
     tc_frame("blend_factors_color_mask_logic_op_polygon_offset", W, H);
 }
 
+/* Point sizes per point from a size array (OES_point_size_array). */
+static void points(void) {
+    reset();
+    static const GLfloat pts[] = {-0.75f, 0.5f, -0.25f, 0.5f, 0.25f, 0.5f, 0.75f, 0.5f,
+                                  -0.75f, -0.5f, -0.25f, -0.5f, 0.25f, -0.5f, 0.75f, -0.5f};
+    static const GLfixed sizes[] = {FX(1), FX(2), FX(3), FX(4), FX(5), FX(6), FX(8), FX(11)};  /* integers: README notes fractional sizes */
+    glVertexPointer(2, GL_FLOAT, 0, pts);
+    glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
+    glPointSizePointerOES(GL_FIXED, 0, sizes);
+    glColor4f(0, 1, 1, 1);
+    glDrawArrays(GL_POINTS, 0, 8);
+    glDisableClientState(GL_POINT_SIZE_ARRAY_OES);
+    tc_check_gl_error(GL_NO_ERROR);
+    tc_frame("points_size_array", W, H);
+}
+
 static void read_pixels(void) {
     reset();
     glEnable(GL_SCISSOR_TEST);
@@ -330,6 +346,7 @@ int main(int argc, char** argv) {
     viewport_depth_range();
     textures();
     framebuffer_ops();
+    points();
     read_pixels();
     return tc_end();
 }
