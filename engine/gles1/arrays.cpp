@@ -138,8 +138,14 @@ bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& o
     if (texture_2d_) {
         const glm::mat4& tm = texture_matrix_.back();
         const bool identity = tm == glm::mat4(1.0f);
+        const bool array = texcoord_array_.enabled && (base = array_base(texcoord_array_, stride, first + count));
+        if (identity && array && texcoord_array_.size < 4) {  // the usual case: (s, t) as given, no copy between
+            out.texcoords.resize(count);
+            gather<2>(texcoord_array_.type, false, base, stride, 2, first, count, &out.texcoords[0].x);
+            return true;
+        }
         std::vector<glm::vec4> stqr;
-        if (texcoord_array_.enabled && (base = array_base(texcoord_array_, stride, first + count))) {
+        if (array) {
             stqr.assign(count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
             gather<4>(texcoord_array_.type, false, base, stride, texcoord_array_.size, first, count, &stqr[0].x);
         } else {
