@@ -34,7 +34,6 @@ public:
 
     void set_error(GLenum e) { if (error_ == GL_NO_ERROR) error_ = e; }
     GLenum take_error() { const GLenum e = error_; error_ = GL_NO_ERROR; return e; }
-    GLenum peek_error() const { return error_; }
 
     void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
     void matrix_mode(GLenum mode);
@@ -123,8 +122,9 @@ public:
     void get_light(GLenum light, GLenum pname, GLfloat* out);
     void get_material(GLenum face, GLenum pname, GLfloat* out);
     void get_clip_plane(GLenum plane, GLfloat* out);
-    void get_tex_env(GLenum target, GLenum pname, GLfloat* out);
-    void get_tex_parameter(GLenum target, GLenum pname, GLint* out);
+    // false: an error was set and nothing written
+    bool get_tex_env(GLenum target, GLenum pname, GLfloat* out);
+    bool get_tex_parameter(GLenum target, GLenum pname, GLint* out);
     GLbitfield query_matrix(GLfixed* mantissa, GLint* exponent);
     // The values of state variable `pname` (at most 16); false: not one.
     // color: glGetIntegerv maps them from [0, 1] to the integer range.

@@ -320,9 +320,7 @@ void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
 void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
     with_context([&](Context& c) {
         GLfloat f[4] = {0, 0, 0, 0};
-        const GLenum before = c.peek_error();
-        c.get_tex_env(target, pname, f);
-        if (!params || c.peek_error() != before) return;
+        if (!c.get_tex_env(target, pname, f) || !params) return;
         if (pname == GL_TEXTURE_ENV_COLOR)
             for (int i = 0; i < 4; ++i) params[i] = GLint(std::lround(double(f[i]) * 2147483647.0));
         else params[0] = GLint(f[0]);
@@ -334,9 +332,7 @@ void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
 void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
     with_context([&](Context& c) {
         GLint v[4] = {0, 0, 0, 0};
-        const GLenum before = c.peek_error();
-        c.get_tex_parameter(target, pname, v);
-        if (!params || c.peek_error() != before) return;
+        if (!c.get_tex_parameter(target, pname, v) || !params) return;
         for (int i = 0; i < (pname == GL_TEXTURE_CROP_RECT_OES ? 4 : 1); ++i) params[i] = GLfloat(v[i]);
     });
 }

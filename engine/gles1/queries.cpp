@@ -317,18 +317,18 @@ void Context::get_clip_plane(GLenum plane, GLfloat* out) {
     for (int i = 0; out && i < 4; ++i) out[i] = eye[i];
 }
 
-void Context::get_tex_env(GLenum target, GLenum pname, GLfloat* out) {
+bool Context::get_tex_env(GLenum target, GLenum pname, GLfloat* out) {
     if (target == GL_POINT_SPRITE_OES) {
-        if (pname != GL_COORD_REPLACE_OES) return set_error(GL_INVALID_ENUM);
+        if (pname != GL_COORD_REPLACE_OES) return set_error(GL_INVALID_ENUM), false;
         if (out) out[0] = coord_replace_ ? 1.0f : 0.0f;
-        return;
+        return true;
     }
-    if (target != GL_TEXTURE_ENV) return set_error(GL_INVALID_ENUM);
+    if (target != GL_TEXTURE_ENV) return set_error(GL_INVALID_ENUM), false;
     if (pname == GL_TEXTURE_ENV_COLOR) {
         for (int i = 0; out && i < 4; ++i) out[i] = tex_env_color_[i];
-        return;
+        return true;
     }
-    if (pname != GL_TEXTURE_ENV_MODE) return set_error(GL_INVALID_ENUM);
+    if (pname != GL_TEXTURE_ENV_MODE) return set_error(GL_INVALID_ENUM), false;
     GLenum mode = GL_MODULATE;
     switch (tex_env_) {
         case TextureEnv::Modulate: mode = GL_MODULATE; break;
@@ -339,10 +339,11 @@ void Context::get_tex_env(GLenum target, GLenum pname, GLfloat* out) {
         default: break;
     }
     if (out) out[0] = GLfloat(mode);
+    return true;
 }
 
-void Context::get_tex_parameter(GLenum target, GLenum pname, GLint* out) {
-    if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
+bool Context::get_tex_parameter(GLenum target, GLenum pname, GLint* out) {
+    if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM), false;
     const TextureObject& t = *bound_texture_;
     auto filter = [](TextureFilter f) {
         switch (f) {
@@ -364,9 +365,10 @@ void Context::get_tex_parameter(GLenum target, GLenum pname, GLint* out) {
         case GL_TEXTURE_WRAP_T: v[0] = wrap(t.wrap_t); break;
         case GL_GENERATE_MIPMAP: v[0] = t.generate_mipmap ? GL_TRUE : GL_FALSE; break;
         case GL_TEXTURE_CROP_RECT_OES: std::copy(t.crop, t.crop + 4, v); n = 4; break;
-        default: return set_error(GL_INVALID_ENUM);
+        default: return set_error(GL_INVALID_ENUM), false;
     }
     for (int i = 0; out && i < n; ++i) out[i] = v[i];
+    return true;
 }
 
 // OES_query_matrix: the current matrix as mantissa (16.16) and exponent,
