@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,6 +22,13 @@ constexpr GLsizei kMaxViewportSize = 16384;      // GL_MAX_VIEWPORT_DIMS: the la
 glm::vec4 vec4_of(const GLfloat* p) { return {p[0], p[1], p[2], p[3]}; }
 
 bool same_matrix(const glm::mat4& a, const glm::mat4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool all_finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
 
 bool compare_func(GLenum f, CompareFunc& out) {
     if (f < GL_NEVER || f > GL_ALWAYS) return false;
@@ -496,7 +504,10 @@ DrawState Context::current_state() const {
     s.color_mask = ColorMask{color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]};
     s.logic_op_enabled = color_logic_op_;
     s.logic_op = LogicOp(logic_op_ - GL_CLEAR);  // GL's order is tessera's
-    s.polygon_offset = PolygonOffset{polygon_offset_fill_, polygon_offset_factor_, polygon_offset_units_};
+    // GL lists no error for non-finite offsets; the engine needs finite ones
+    // (glGet still returns the values as given).
+    const auto finite = [](float v) { return std::isnan(v) ? 0.0f : std::clamp(v, -FLT_MAX, FLT_MAX); };
+    s.polygon_offset = PolygonOffset{polygon_offset_fill_, finite(polygon_offset_factor_), finite(polygon_offset_units_)};
     if (stencil_test_) {
         CompareFunc f = CompareFunc::Always;
         compare_func(stencil_func_, f);
@@ -530,6 +541,10 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         d.mesh.index_count = storage->indices.size();
     }
     d.state = current_state();
+    // Non-finite matrices (glScalef(inf), a singular glFrustum's overflow...)
+    // make GL's result undefined; the engine refuses them with the whole
+    // frame, so tessera draws nothing for such a draw.
+    if (!all_finite(d.state.model) || !all_finite(d.state.projection)) return false;
     if (draw_window_quad_) {
         d.state.model = d.state.projection = glm::mat4(1.0f);
         d.state.lighting = false;
