@@ -6,6 +6,7 @@ packages=(
   libglm-dev libtbb-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libbenchmark-dev zlib1g-dev libosmesa6-dev mesa-common-dev doxygen
   openimageio-tools  # libopenimageio-dev's CMake package names its tools: configure fails without them
+  libgles-dev  # the Khronos GLES/gl.h and GLES/glext.h that tessera/gles1.h includes
 )
 missing=()
 for p in "${packages[@]}"; do
