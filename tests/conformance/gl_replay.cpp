@@ -164,6 +164,15 @@ void setup_object_state(const Object& obj) {
         gl.Enable(GL_BLEND);
         gl.BlendFunc(GL_ONE, GL_ONE);
         break;
+    case BlendMode::Factors: {
+        // GL's factor enums in BlendFactor's order.
+        static constexpr GLenum kFactors[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
+                                              GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
+                                              GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE};
+        gl.Enable(GL_BLEND);
+        gl.BlendFunc(kFactors[int(s.blend_src)], kFactors[int(s.blend_dst)]);
+        break;
+    }
     }
     check_gl("setting up object state");
 }
