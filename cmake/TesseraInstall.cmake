@@ -32,6 +32,12 @@ tessera_install_component(scene TARGETS ${scene_targets} REQUIRES engine
   PACKAGES tinyobjloader ZLIB OpenImageIO
   MODULES ${PROJECT_SOURCE_DIR}/cmake/TesseraOpenImageIO.cmake)  # the fix for Debian 12's OpenImageIO
 tessera_install_component(gles1 TARGETS ${gles1_targets} REQUIRES engine)
+# libGLESv1_CM.so.1 and libEGL.so.1 (shared builds): the standard ABI, in the
+# private folder lib/tessera/ so that they never shadow the system's GL.
+if(TARGET tessera_GLESv1_CM AND TARGET tessera_EGL)
+  tessera_install_component(egl TARGETS tessera_GLESv1_CM tessera_EGL REQUIRES engine
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/tessera)
+endif()
 tessera_install_package()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/tessera DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/scene-format.md ${PROJECT_SOURCE_DIR}/docs/pipeline.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,10 +16,19 @@ namespace {
 
 constexpr std::size_t kMaxModelviewDepth = 32;   // GL ES 1.1 requires at least 16
 constexpr std::size_t kMaxProjectionDepth = 4;   // ... and at least 2
+constexpr std::size_t kMaxTextureDepth = 4;      // ... and at least 2
+constexpr GLsizei kMaxViewportSize = 16384;      // GL_MAX_VIEWPORT_DIMS: the largest framebuffer
 
 glm::vec4 vec4_of(const GLfloat* p) { return {p[0], p[1], p[2], p[3]}; }
 
 bool same_matrix(const glm::mat4& a, const glm::mat4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool all_finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
 
 bool compare_func(GLenum f, CompareFunc& out) {
     if (f < GL_NEVER || f > GL_ALWAYS) return false;
@@ -37,12 +47,24 @@ std::array<Light, kMaxLights> default_lights() {
 
 static_assert(int(CompareFunc::Always) == GL_ALWAYS - GL_NEVER);
 
-Context::Context(Device& device, Framebuffer& target) : device_(device), target_(target) {
+Context::Context(Device& device, Framebuffer* target, std::shared_ptr<ShareGroup> share)
+    : device_(device), target_(nullptr), share_(share ? std::move(share) : std::make_shared<ShareGroup>()) {
     const auto lights = default_lights();
     for (int i = 0; i < kMaxLights; ++i) lights_[i].light = lights[i];
     pending_ = std::make_unique<PendingFrame>();
     pending_->frame.clear = false;
-    scissor_ = Scissor{false, 0, 0, target.width(), target.height()};  // GL: the window's size
+    set_target(target);
+}
+
+void Context::set_target(Framebuffer* target) {
+    finish();
+    target_ = target;
+    if (target && !had_target_) {
+        had_target_ = true;
+        scissor_ = Scissor{scissor_.enabled, 0, 0, target->width(), target->height()};  // GL: the window's size
+        viewport_[2] = target->width();
+        viewport_[3] = target->height();
+    }
 }
 
 Context::~Context() {
@@ -55,12 +77,15 @@ Context::~Context() {
 
 void Context::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     if (w < 0 || h < 0) return set_error(GL_INVALID_VALUE);
-    // tessera's viewport is the whole framebuffer (see the header).
-    if (x != 0 || y != 0 || w != target_.width() || h != target_.height()) return set_error(GL_INVALID_VALUE);
+    // GL clamps the size to GL_MAX_VIEWPORT_DIMS.
+    viewport_[0] = x;
+    viewport_[1] = y;
+    viewport_[2] = std::min(w, kMaxViewportSize);
+    viewport_[3] = std::min(h, kMaxViewportSize);
 }
 
 void Context::matrix_mode(GLenum mode) {
-    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) return set_error(GL_INVALID_ENUM);
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) return set_error(GL_INVALID_ENUM);
     mode_ = mode;
 }
 
@@ -69,16 +94,18 @@ void Context::load_matrix(const glm::mat4& m) { top() = m; }
 void Context::mult_matrix(const glm::mat4& m) { top() = glm::mat4(glm::dmat4(top()) * glm::dmat4(m)); }
 
 void Context::push_matrix() {
-    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
-    const std::size_t max = mode_ == GL_MODELVIEW ? kMaxModelviewDepth : kMaxProjectionDepth;
-    if (stack.size() >= max) return set_error(GL_STACK_OVERFLOW);
-    stack.push_back(stack.back());
+    auto& s = stack();
+    const std::size_t max = mode_ == GL_MODELVIEW    ? kMaxModelviewDepth
+                            : mode_ == GL_PROJECTION ? kMaxProjectionDepth
+                                                     : kMaxTextureDepth;
+    if (s.size() >= max) return set_error(GL_STACK_OVERFLOW);
+    s.push_back(s.back());
 }
 
 void Context::pop_matrix() {
-    auto& stack = mode_ == GL_MODELVIEW ? modelview_ : projection_;
-    if (stack.size() <= 1) return set_error(GL_STACK_UNDERFLOW);
-    stack.pop_back();
+    auto& s = stack();
+    if (s.size() <= 1) return set_error(GL_STACK_UNDERFLOW);
+    s.pop_back();
 }
 
 void Context::light(GLenum which, GLenum pname, const GLfloat* p, int count) {
@@ -161,11 +188,13 @@ bool clamp_size(GLfloat size, float min, float max, float& out) {
 }  // namespace
 
 void Context::point_size(GLfloat size) {
-    if (!clamp_size(size, kMinPointSize, kMaxPointSize, point_size_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(size, kMinPointSize, kMaxPointSize, point_size_)) return set_error(GL_INVALID_VALUE);
+    requested_point_size_ = size;
 }
 
 void Context::line_width(GLfloat width) {
-    if (!clamp_size(width, kMinLineWidth, kMaxLineWidth, line_width_)) set_error(GL_INVALID_VALUE);
+    if (!clamp_size(width, kMinLineWidth, kMaxLineWidth, line_width_)) return set_error(GL_INVALID_VALUE);
+    requested_line_width_ = width;
 }
 
 void Context::shade_model(GLenum mode) {
@@ -191,7 +220,17 @@ void Context::set_capability(GLenum cap, bool on) {
             color_material_ = on;
             if (on) color(current_color_);  // GL: the material tracks the current color at once
             break;
-        case GL_DITHER: break;  // no dithering: output is exact (pipeline.md 6)
+        case GL_DITHER: dither_ = on; break;
+        case GL_STENCIL_TEST: stencil_test_ = on; break;
+        case GL_COLOR_LOGIC_OP: color_logic_op_ = on; break;
+        case GL_POLYGON_OFFSET_FILL: polygon_offset_fill_ = on; break;
+        case GL_MULTISAMPLE: multisample_ = on; break;
+        case GL_SAMPLE_ALPHA_TO_COVERAGE: sample_alpha_to_coverage_ = on; break;
+        case GL_SAMPLE_ALPHA_TO_ONE: sample_alpha_to_one_ = on; break;
+        case GL_SAMPLE_COVERAGE: sample_coverage_ = on; break;
+        case GL_POINT_SMOOTH: point_smooth_ = on; break;
+        case GL_LINE_SMOOTH: line_smooth_ = on; break;
+        case GL_POINT_SPRITE_OES: point_sprite_ = on; break;
         case GL_TEXTURE_2D: texture_2d_ = on; break;
         case GL_FOG: fog_.enabled = on; break;
         case GL_ALPHA_TEST: alpha_test_.enabled = on; break;
@@ -211,7 +250,18 @@ GLboolean Context::is_enabled(GLenum cap) {
         case GL_NORMALIZE: return normalize_;
         case GL_RESCALE_NORMAL: return rescale_;
         case GL_COLOR_MATERIAL: return color_material_;
-        case GL_DITHER: return GL_FALSE;
+        case GL_DITHER: return dither_;
+        case GL_STENCIL_TEST: return stencil_test_;
+        case GL_COLOR_LOGIC_OP: return color_logic_op_;
+        case GL_POLYGON_OFFSET_FILL: return polygon_offset_fill_;
+        case GL_MULTISAMPLE: return multisample_;
+        case GL_SAMPLE_ALPHA_TO_COVERAGE: return sample_alpha_to_coverage_;
+        case GL_SAMPLE_ALPHA_TO_ONE: return sample_alpha_to_one_;
+        case GL_SAMPLE_COVERAGE: return sample_coverage_;
+        case GL_POINT_SMOOTH: return point_smooth_;
+        case GL_LINE_SMOOTH: return line_smooth_;
+        case GL_POINT_SPRITE_OES: return point_sprite_;
+        case GL_POINT_SIZE_ARRAY_OES: return point_size_array_.enabled;
         case GL_FOG: return fog_.enabled;
         case GL_ALPHA_TEST: return alpha_test_.enabled;
         case GL_SCISSOR_TEST: return scissor_.enabled;
@@ -248,33 +298,83 @@ void Context::depth_func(GLenum func) {
     if (!compare_func(func, depth_func_)) set_error(GL_INVALID_ENUM);
 }
 
+namespace {
+
+bool is_blend_factor(GLenum f, bool source) {
+    switch (f) {
+        case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+        case GL_ONE_MINUS_DST_ALPHA: return true;
+        case GL_DST_COLOR: case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA_SATURATE: return source;
+        case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: return !source;
+        default: return false;
+    }
+}
+
+}  // namespace
+
+BlendFactor blend_factor_of(GLenum f) {
+    switch (f) {
+        case GL_ZERO: return BlendFactor::Zero;
+        case GL_SRC_COLOR: return BlendFactor::SrcColor;
+        case GL_ONE_MINUS_SRC_COLOR: return BlendFactor::OneMinusSrcColor;
+        case GL_DST_COLOR: return BlendFactor::DstColor;
+        case GL_ONE_MINUS_DST_COLOR: return BlendFactor::OneMinusDstColor;
+        case GL_SRC_ALPHA: return BlendFactor::SrcAlpha;
+        case GL_ONE_MINUS_SRC_ALPHA: return BlendFactor::OneMinusSrcAlpha;
+        case GL_DST_ALPHA: return BlendFactor::DstAlpha;
+        case GL_ONE_MINUS_DST_ALPHA: return BlendFactor::OneMinusDstAlpha;
+        case GL_SRC_ALPHA_SATURATE: return BlendFactor::SrcAlphaSaturate;
+        default: return BlendFactor::One;
+    }
+}
+
+StencilOp stencil_op_of(GLenum op) {
+    switch (op) {
+        case GL_ZERO: return StencilOp::Zero;
+        case GL_REPLACE: return StencilOp::Replace;
+        case GL_INCR: return StencilOp::Incr;
+        case GL_DECR: return StencilOp::Decr;
+        case GL_INVERT: return StencilOp::Invert;
+        default: return StencilOp::Keep;
+    }
+}
+
 void Context::blend_func(GLenum src, GLenum dst) {
+    if (!is_blend_factor(src, true) || !is_blend_factor(dst, false)) return set_error(GL_INVALID_ENUM);
+    blend_src_ = src;
+    blend_dst_ = dst;
+    // The engine's specialized modes for the common pairs, its generic one for the others.
     if (src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA) blend_mode_ = BlendMode::Alpha;
     else if (src == GL_ONE && dst == GL_ONE) blend_mode_ = BlendMode::Add;
     else if (src == GL_ONE && dst == GL_ZERO) blend_mode_ = BlendMode::None;
-    else set_error(GL_INVALID_ENUM);  // a pair tessera does not implement (see the header)
+    else blend_mode_ = BlendMode::Factors;
 }
 
 void Context::clear(GLbitfield mask) {
-    if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x400 /* stencil: no stencil buffer */))
+    if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
         return set_error(GL_INVALID_VALUE);
-    if (!(mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT))) return;
-    const bool whole = scissor_.x <= 0 && scissor_.y <= 0 &&
-                       std::int64_t(scissor_.x) + scissor_.width >= target_.width() &&
-                       std::int64_t(scissor_.y) + scissor_.height >= target_.height();
-    if (scissor_.enabled && !whole) return scissored_clear(mask);
+    if (!mask || !target_) return;
+    const bool whole = !scissor_.enabled || (scissor_.x <= 0 && scissor_.y <= 0 &&
+                       std::int64_t(scissor_.x) + scissor_.width >= target_->width() &&
+                       std::int64_t(scissor_.y) + scissor_.height >= target_->height());
+    // The engine's frame clear clears every buffer, unmasked: only when GL asks
+    // for exactly that; any other clear is a masked quad.
+    const bool all_color = (mask & GL_COLOR_BUFFER_BIT) && color_mask_ == std::array<bool, 4>{true, true, true, true};
+    const bool all_depth = !target_->depth() || ((mask & GL_DEPTH_BUFFER_BIT) && depth_write_);
+    const bool all_stencil = !target_->stencil() || ((mask & GL_STENCIL_BUFFER_BIT) && (stencil_write_mask_ & 0xFF) == 0xFF);
+    if (!whole || !all_color || !all_depth || !all_stencil) return masked_clear(mask);
     if (!pending_->frame.draws.empty()) submit_pending();
     Frame& f = pending_->frame;
     f.clear = true;
     f.clear_color = clear_color_;
     f.clear_depth = clear_depth_;
+    f.clear_stencil = std::uint8_t(clear_stencil_ & 0xFF);  // GL: masked to the buffer's bits
 }
 
-// GL clears only the scissor box: a quad over the framebuffer at the clear
-// depth, drawn in the box. The engine has no color mask: a depth-only clear
-// adds (0, 0, 0, 0) to the color (saturating add: unchanged), a color-only
-// clear does not write depth.
-void Context::scissored_clear(GLbitfield mask) {
+// GL clears only the scissor box, through the color, depth and stencil
+// write masks: a quad over the framebuffer at the clear depth, drawn in the
+// box with those masks.
+void Context::masked_clear(GLbitfield mask) {
     auto storage = std::make_unique<DrawStorage>();
     const float z = 2.0f * clear_depth_ - 1.0f;  // window depth (z + 1) / 2: the clear depth
     storage->positions = {{-1, -1, z, 1}, {1, -1, z, 1}, {1, 1, z, 1}, {-1, 1, z, 1}};
@@ -286,11 +386,16 @@ void Context::scissored_clear(GLbitfield mask) {
     d.mesh.index_count = storage->indices.size();
     d.state.lighting = false;
     const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0;
-    d.state.color = color ? clear_color_ : glm::vec4(0.0f);
-    d.state.blend = color ? BlendMode::None : BlendMode::Add;
+    d.state.color = clear_color_;
+    d.state.color_mask = color ? ColorMask{color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]}
+                               : ColorMask{false, false, false, false};
     d.state.depth_test = true;
     d.state.depth_func = CompareFunc::Always;
-    d.state.depth_write = (mask & GL_DEPTH_BUFFER_BIT) != 0;
+    d.state.depth_write = (mask & GL_DEPTH_BUFFER_BIT) != 0 && depth_write_;
+    if (mask & GL_STENCIL_BUFFER_BIT)
+        d.state.stencil = Stencil{true, CompareFunc::Always, clear_stencil_ & 0xFF, 0xFF,
+                                  std::uint8_t(stencil_write_mask_ & 0xFF), StencilOp::Replace, StencilOp::Replace,
+                                  StencilOp::Replace};
     d.state.scissor = scissor_;
     pending_->frame.draws.push_back(d);
     pending_->storage.push_back(std::move(storage));
@@ -307,66 +412,9 @@ void Context::client_state(GLenum array, bool on) {
         case GL_NORMAL_ARRAY: normal_array_.enabled = on; break;
         case GL_COLOR_ARRAY: color_array_.enabled = on; break;
         case GL_TEXTURE_COORD_ARRAY: texcoord_array_.enabled = on; break;
+        case GL_POINT_SIZE_ARRAY_OES: point_size_array_.enabled = on; break;
         default: set_error(GL_INVALID_ENUM);
     }
-}
-
-void Context::vertex_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
-    vertex_array_ = {vertex_array_.enabled, size, type, stride, p};
-}
-
-void Context::normal_pointer(GLenum type, GLsizei stride, const void* p) {
-    if (stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
-    normal_array_ = {normal_array_.enabled, 3, type, stride, p};
-}
-
-void Context::color_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size != 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);
-    color_array_ = {color_array_.enabled, size, type, stride, p};
-}
-
-bool Context::copy_vertices(std::size_t first, std::size_t count, DrawStorage& out) {
-    if (!vertex_array_.enabled || !vertex_array_.pointer) return false;
-    const auto* base = static_cast<const std::uint8_t*>(vertex_array_.pointer);
-    const std::size_t vstride = vertex_array_.stride ? vertex_array_.stride : vertex_array_.size * sizeof(float);
-    out.positions.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        std::memcpy(v, base + (first + i) * vstride, sizeof(float) * vertex_array_.size);
-        out.positions[i] = {v[0], v[1], v[2], v[3]};
-    }
-    if (normal_array_.enabled && normal_array_.pointer) {
-        const auto* nb = static_cast<const std::uint8_t*>(normal_array_.pointer);
-        const std::size_t nstride = normal_array_.stride ? normal_array_.stride : 3 * sizeof(float);
-        out.normals.resize(count);
-        for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.normals[i], nb + (first + i) * nstride, 3 * sizeof(float));
-    } else if (current_normal_ != glm::vec3(0.0f, 0.0f, 1.0f)) {
-        out.normals.assign(count, current_normal_);  // the engine's default normal is (0,0,1)
-    }
-    if (color_array_.enabled && color_array_.pointer) {
-        const auto* cb = static_cast<const std::uint8_t*>(color_array_.pointer);
-        const bool bytes = color_array_.type == GL_UNSIGNED_BYTE;
-        const std::size_t cstride = color_array_.stride ? color_array_.stride : (bytes ? 4 : 16);
-        out.colors.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint8_t* src = cb + (first + i) * cstride;
-            if (bytes) out.colors[i] = glm::vec4(src[0], src[1], src[2], src[3]) / 255.0f;
-            else std::memcpy(&out.colors[i], src, 4 * sizeof(float));
-        }
-    }
-    if (texture_2d_) {
-        out.texcoords.assign(count, glm::vec2(0.0f));  // GL's current texture coordinate
-        if (texcoord_array_.enabled && texcoord_array_.pointer) {
-            const auto* tb = static_cast<const std::uint8_t*>(texcoord_array_.pointer);
-            const std::size_t tstride = texcoord_array_.stride ? texcoord_array_.stride : texcoord_array_.size * sizeof(float);
-            for (std::size_t i = 0; i < count; ++i) std::memcpy(&out.texcoords[i], tb + (first + i) * tstride, 2 * sizeof(float));
-        }
-    }
-    return true;
 }
 
 void Context::fog(GLenum pname, const GLfloat* p, int count) {
@@ -445,9 +493,28 @@ DrawState Context::current_state() const {
     s.depth_func = depth_func_;
     s.depth_write = depth_write_;
     s.blend = blend_ ? blend_mode_ : BlendMode::None;
+    s.blend_src = blend_factor_of(blend_src_);
+    s.blend_dst = blend_factor_of(blend_dst_);
     s.fog = fog_;
     s.alpha_test = alpha_test_;
     s.scissor = scissor_;
+    if (!target_ || viewport_[0] != 0 || viewport_[1] != 0 || viewport_[2] != target_->width() ||
+        viewport_[3] != target_->height() || depth_range_[0] != 0.0f || depth_range_[1] != 1.0f)
+        s.viewport = Viewport{viewport_[0], viewport_[1], viewport_[2], viewport_[3], depth_range_[0], depth_range_[1]};
+    s.color_mask = ColorMask{color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]};
+    s.logic_op_enabled = color_logic_op_;
+    s.logic_op = LogicOp(logic_op_ - GL_CLEAR);  // GL's order is tessera's
+    // GL lists no error for non-finite offsets; the engine needs finite ones
+    // (glGet still returns the values as given).
+    const auto finite = [](float v) { return std::isnan(v) ? 0.0f : std::clamp(v, -FLT_MAX, FLT_MAX); };
+    s.polygon_offset = PolygonOffset{polygon_offset_fill_, finite(polygon_offset_factor_), finite(polygon_offset_units_)};
+    if (stencil_test_) {
+        CompareFunc f = CompareFunc::Always;
+        compare_func(stencil_func_, f);
+        s.stencil = Stencil{true, f, stencil_ref_, std::uint8_t(stencil_value_mask_ & 0xFF),
+                            std::uint8_t(stencil_write_mask_ & 0xFF), stencil_op_of(stencil_fail_),
+                            stencil_op_of(stencil_zfail_), stencil_op_of(stencil_zpass_)};
+    }
     s.point_size = point_size_;
     s.line_width = line_width_;
     return s;
@@ -474,9 +541,20 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
         d.mesh.index_count = storage->indices.size();
     }
     d.state = current_state();
+    // Non-finite matrices (glScalef(inf), a singular glFrustum's overflow...)
+    // make GL's result undefined; the engine refuses them with the whole
+    // frame, so tessera draws nothing for such a draw.
+    if (!all_finite(d.state.model) || !all_finite(d.state.projection)) return false;
+    if (draw_window_quad_) {
+        d.state.model = d.state.projection = glm::mat4(1.0f);
+        d.state.lighting = false;
+        d.state.clip_plane_count = 0;
+        d.state.cull_face = CullFace::None;
+        d.state.viewport = Viewport{};  // window coordinates: the whole framebuffer
+    }
     if (texture_2d_) {
         // An incomplete texture draws as if texturing were off (GL ES 1.1 3.8.10).
-        TextureObject& tex = textures_.bound();
+        TextureObject& tex = *bound_texture_;
         storage->texture = tex.complete_texture();
         if (storage->texture) {
             TextureUnit& u = d.state.texture_unit;
@@ -497,38 +575,15 @@ bool Context::record(GLenum mode, std::unique_ptr<DrawStorage> storage) {
     return true;
 }
 
-void Context::draw_arrays(GLenum mode, GLint first, GLsizei count) {
-    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
-    if (first < 0 || count < 0) return set_error(GL_INVALID_VALUE);
-    auto storage = std::make_unique<DrawStorage>();
-    if (count == 0 || !copy_vertices(std::size_t(first), std::size_t(count), *storage)) return;
-    record(mode, std::move(storage));
-}
-
-void Context::draw_elements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
-    if (mode > GL_TRIANGLE_FAN) return set_error(GL_INVALID_ENUM);
-    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
-        return set_error(GL_INVALID_ENUM);
-    if (count < 0) return set_error(GL_INVALID_VALUE);
-    if (count == 0 || !indices) return;
-    auto storage = std::make_unique<DrawStorage>();
-    storage->indices.resize(std::size_t(count));
-    for (GLsizei i = 0; i < count; ++i) {
-        switch (type) {
-            case GL_UNSIGNED_BYTE: storage->indices[i] = static_cast<const std::uint8_t*>(indices)[i]; break;
-            case GL_UNSIGNED_SHORT: storage->indices[i] = static_cast<const std::uint16_t*>(indices)[i]; break;
-            default: storage->indices[i] = static_cast<const std::uint32_t*>(indices)[i]; break;
-        }
-    }
-    const std::uint32_t max_index = *std::max_element(storage->indices.begin(), storage->indices.end());
-    if (!copy_vertices(0, std::size_t(max_index) + 1, *storage)) return;
-    record(mode, std::move(storage));
-}
-
 void Context::submit_pending() {
     if (pending_->frame.draws.empty() && !pending_->frame.clear) return;
+    if (!target_) {  // no framebuffer: draws and clears have nowhere to go
+        pending_ = std::make_unique<PendingFrame>();
+        pending_->frame.clear = false;
+        return;
+    }
     try {
-        pending_->fence = device_.submit(pending_->frame, target_);
+        pending_->fence = device_.submit(pending_->frame, *target_);
         in_flight_.push_back(std::move(pending_));
     } catch (const tessera::Error&) {
         set_error(GL_INVALID_OPERATION);
@@ -555,23 +610,32 @@ void Context::flush() { submit_pending(); }
 
 void Context::gen_textures(GLsizei n, GLuint* names) {
     if (n < 0) return set_error(GL_INVALID_VALUE);
-    if (names) textures_.gen(n, names);
+    if (names) share_->textures.gen(n, names);
 }
 
 void Context::delete_textures(GLsizei n, const GLuint* names) {
     if (n < 0) return set_error(GL_INVALID_VALUE);
-    if (names) textures_.remove(n, names);  // frames in flight keep their Texture (DrawStorage)
+    if (!names) return;
+    for (GLsizei i = 0; i < n; ++i) {
+        if (names[i] == 0) continue;  // silently ignored, as GL does
+        share_->textures.remove(names[i]);  // frames in flight keep their Texture (DrawStorage)
+        if (bound_texture_name_ == names[i]) {  // GL: deleting a bound texture binds 0
+            bound_texture_name_ = 0;
+            bound_texture_ = default_texture_;
+        }
+    }
 }
 
 void Context::bind_texture(GLenum target, GLuint name) {
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
-    textures_.bind(name);
+    bound_texture_name_ = name;
+    bound_texture_ = name == 0 ? default_texture_ : share_->textures.get_or_create(name);
 }
 
 void Context::pixel_store(GLenum pname, GLint param) {
-    if (pname != GL_UNPACK_ALIGNMENT) return set_error(GL_INVALID_ENUM);  // GL_PACK_ALIGNMENT: no glReadPixels
+    if (pname != GL_UNPACK_ALIGNMENT && pname != GL_PACK_ALIGNMENT) return set_error(GL_INVALID_ENUM);
     if (param != 1 && param != 2 && param != 4 && param != 8) return set_error(GL_INVALID_VALUE);
-    unpack_alignment_ = param;
+    (pname == GL_UNPACK_ALIGNMENT ? unpack_alignment_ : pack_alignment_) = param;
 }
 
 void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
@@ -579,27 +643,34 @@ void Context::tex_image_2d(GLenum target, GLint level, GLint internalformat, GLs
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
     TextureFormat tf;
     if (!texture_format_of(format, tf)) return set_error(GL_INVALID_ENUM);
-    if (type != GL_UNSIGNED_BYTE) return set_error(GL_INVALID_ENUM);  // packed 565/4444/5551: not supported
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT_5_6_5 && type != GL_UNSIGNED_SHORT_4_4_4_4 &&
+        type != GL_UNSIGNED_SHORT_5_5_5_1)
+        return set_error(GL_INVALID_ENUM);
     TextureFormat internal;
     if (!texture_format_of(GLenum(internalformat), internal)) return set_error(GL_INVALID_VALUE);
-    constexpr int kMaxLevel = 14;  // log2(Texture::kMaxSize)
-    if (level < 0 || level > kMaxLevel || width < 0 || height < 0 || border != 0) return set_error(GL_INVALID_VALUE);
+    if (level < 0 || level > kMaxTextureLevel || width < 0 || height < 0 || border != 0)
+        return set_error(GL_INVALID_VALUE);
     if (width > Texture::kMaxSize || height > Texture::kMaxSize) return set_error(GL_INVALID_VALUE);
-    if (internal != tf) return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
-    TextureObject& tex = textures_.bound();
+    if (GLenum(internalformat) != format || !texel_type_matches(format, type))
+        return set_error(GL_INVALID_OPERATION);  // GL ES: internalformat == format
+    define_level(level, width, height, tf, unpack_texels(format, type, width, height, unpack_alignment_, pixels));
+}
+
+void Context::define_level(GLint level, int width, int height, TextureFormat format, std::vector<std::uint8_t> rgba) {
+    TextureObject& tex = *bound_texture_;
     if (tex.levels.size() <= std::size_t(level)) tex.levels.resize(std::size_t(level) + 1);
     TextureObject::Image& img = tex.levels[std::size_t(level)];
     img.defined = width > 0 && height > 0;
     img.width = width;
     img.height = height;
-    img.format = tf;
-    img.rgba = unpack_texels(format, width, height, unpack_alignment_, pixels);
+    img.format = format;
+    img.rgba = std::move(rgba);
     tex.built_valid = false;
 }
 
 void Context::tex_parameter(GLenum target, GLenum pname, GLfloat param) {
     if (target != GL_TEXTURE_2D) return set_error(GL_INVALID_ENUM);
-    TextureObject& tex = textures_.bound();
+    TextureObject& tex = *bound_texture_;
     const GLenum v = GLenum(GLint(param));
     switch (pname) {
         case GL_TEXTURE_MIN_FILTER:
@@ -637,6 +708,12 @@ void Context::tex_parameter(GLenum target, GLenum pname, GLfloat param) {
 }
 
 void Context::tex_env(GLenum target, GLenum pname, const GLfloat* p, int count) {
+    if (target == GL_POINT_SPRITE_OES) {  // stored: point sprites are not drawn yet (README)
+        if (pname != GL_COORD_REPLACE_OES) return set_error(GL_INVALID_ENUM);
+        if (p[0] != 0.0f && p[0] != 1.0f) return set_error(GL_INVALID_VALUE);
+        coord_replace_ = p[0] != 0.0f;
+        return;
+    }
     if (target != GL_TEXTURE_ENV) return set_error(GL_INVALID_ENUM);
     if (pname == GL_TEXTURE_ENV_COLOR) {
         if (count != 4) return set_error(GL_INVALID_ENUM);  // a vector: glTexEnvfv only
@@ -652,12 +729,6 @@ void Context::tex_env(GLenum target, GLenum pname, const GLfloat* p, int count) 
         case GL_BLEND: tex_env_ = TextureEnv::Blend; break;
         default: return set_error(GL_INVALID_ENUM);
     }
-}
-
-void Context::texcoord_pointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-    if (size < 2 || size > 4 || stride < 0) return set_error(GL_INVALID_VALUE);
-    if (type != GL_FLOAT) return set_error(GL_INVALID_ENUM);  // GL_SHORT, GL_BYTE, GL_FIXED: not supported
-    texcoord_array_ = {texcoord_array_.enabled, size, type, stride, p};
 }
 
 void Context::finish() {
