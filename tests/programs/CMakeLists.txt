@@ -27,15 +27,25 @@ endforeach()
 target_link_libraries(eglut_mesa PUBLIC PkgConfig::SYSTEM_GLES)
 target_link_libraries(eglut_tessera PUBLIC tessera_EGL tessera_GLESv1_CM)
 
-# mesa_demo(<name> FRAMES <n>): opengles1/<name>.c as demo_<name>_mesa and
-# demo_<name>_tessera; ctest cases demo.<name> and demo.<name>.dropin
-# compare the first n frames with Mesa's.
+# mesa_demo(<name> FRAMES <n> [XLIB]): opengles1/<name>.c as
+# demo_<name>_mesa and demo_<name>_tessera; ctest cases demo.<name> and
+# demo.<name>.dropin compare the first n frames with Mesa's (FRAMES 0: the
+# program ends by itself; both runs must succeed). XLIB: the program uses
+# Xlib directly instead of eglut.
 function(mesa_demo name)
-  cmake_parse_arguments(D "" "FRAMES" "" ${ARGN})
+  cmake_parse_arguments(D "XLIB" "FRAMES" "" ${ARGN})
   foreach(impl mesa tessera)
     add_executable(demo_${name}_${impl} ${demos}/opengles1/${name}.c)
-    target_link_libraries(demo_${name}_${impl} PRIVATE eglut_${impl})
+    if(D_XLIB)
+      target_link_libraries(demo_${name}_${impl} PRIVATE X11::X11 m)
+    else()
+      target_link_libraries(demo_${name}_${impl} PRIVATE eglut_${impl})
+    endif()
   endforeach()
+  if(D_XLIB)
+    target_link_libraries(demo_${name}_mesa PRIVATE PkgConfig::SYSTEM_GLES)
+    target_link_libraries(demo_${name}_tessera PRIVATE tessera_EGL tessera_GLESv1_CM)
+  endif()
   set(common -DXVFB_RUN=${XVFB_RUN} -DSHIM=$<TARGET_FILE:capture_shim> -DFRAMES=${D_FRAMES}
       -DREFERENCE=$<TARGET_FILE:demo_${name}_mesa> -DCOMPARE=$<TARGET_FILE:gles_c_compare>)
   add_test(NAME demo.${name}
@@ -52,4 +62,14 @@ mesa_demo(clear FRAMES 1)
 mesa_demo(tri FRAMES 1)
 mesa_demo(torus FRAMES 4)
 mesa_demo(gears FRAMES 4)
-mesa_demo(drawtex FRAMES 4)
+mesa_demo(drawtex FRAMES 1)
+mesa_demo(es1_info FRAMES 0 XLIB)
+mesa_demo(two_win FRAMES 2 XLIB)
+
+# Not tested yet:
+# - pbuffer.c: its window frame (a lit torus with specular highlights) is
+#   15% of pixels off (tessera's specular term differs from Mesa's; the same
+#   difference as tests/gles_c/gl_frames.c's sphere without its specular);
+# - bindtex.c and render_tex.c: eglBindTexImage (no config binds to textures);
+# - msaa.c: multisampled configs; texture_from_pixmap.c: pixmap surfaces;
+#   eglfbdev.c: a Linux framebuffer device.

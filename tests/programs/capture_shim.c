@@ -8,8 +8,8 @@
  *
  * It also makes the program deterministic: gettimeofday() advances by
  * 1/60 s per swap from a fixed start (animations follow frames, not the
- * clock), and eglCreateWindowSurface waits for the window's first Expose
- * to be queued (eglut redraws on it before its idle frames). */
+ * clock), and eglCreateWindowSurface of a mapped window waits for its
+ * first Expose to be queued (eglut redraws on it before its idle frames). */
 #define _GNU_SOURCE
 #include <EGL/egl.h>
 #include <X11/Xlib.h>
@@ -56,8 +56,9 @@ EGLSurface eglCreateWindowSurface(EGLDisplay dpy, EGLConfig config, EGLNativeWin
     EGLSurface (*real)(EGLDisplay, EGLConfig, EGLNativeWindowType, const EGLint*) =
         (EGLSurface (*)(EGLDisplay, EGLConfig, EGLNativeWindowType, const EGLint*))next_symbol("eglCreateWindowSurface");
     window = (Window)win;
-    if (x_display) {
-        XEvent e;
+    XWindowAttributes a;
+    if (x_display && XGetWindowAttributes(x_display, window, &a) && a.map_state == IsViewable) {
+        XEvent e;  /* mapped already: its Expose is on the way */
         XPeekIfEvent(x_display, &e, is_expose, (XPointer)&window);
     }
     return real(dpy, config, win, attribs);
