@@ -46,3 +46,27 @@ tessera_fuzzer(fuzz_obj_reader obj fuzz_mesh_readers.cpp)
 target_compile_definitions(fuzz_obj_reader PRIVATE FUZZ_OBJ)
 tessera_fuzzer(fuzz_ply_reader ply fuzz_mesh_readers.cpp)
 target_compile_definitions(fuzz_ply_reader PRIVATE FUZZ_PLY)
+
+# EGL call sequences (engine/egl/ compiled in with coverage, over the static
+# GL ES facade).
+if(TARGET tessera_EGL)
+  find_package(X11)
+  file(GLOB egl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/egl/*.cpp)
+  add_executable(fuzz_egl fuzz_egl.cpp ${egl_sources})
+  target_compile_options(fuzz_egl PRIVATE ${fuzz_flags})
+  target_link_options(fuzz_egl PRIVATE -fsanitize=fuzzer ${fuzz_flags})
+  target_compile_definitions(fuzz_egl PRIVATE EGL_NO_X11 TESSERA_VERSION="${PROJECT_VERSION}")
+  target_include_directories(fuzz_egl PRIVATE ${PROJECT_SOURCE_DIR}/engine/egl)
+  target_link_libraries(fuzz_egl PRIVATE tessera_gles1 ${CMAKE_DL_LIBS})
+  if(X11_FOUND)
+    target_compile_definitions(fuzz_egl PRIVATE TESSERA_EGL_X11)
+    target_link_libraries(fuzz_egl PRIVATE X11::X11)
+  endif()
+  tessera_warnings(fuzz_egl)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_fuzz_egl)
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME fuzz_egl COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fuzz_egl>
+    -max_total_time=${TESSERA_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2560 -print_final_stats=1
+    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_fuzz_egl_ ${work})
+  set_tests_properties(fuzz_egl PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
