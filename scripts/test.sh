@@ -31,11 +31,11 @@ echo "tessera: API reference built (build-tests/release/docs/html)"
 if [ $quick -eq 0 ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
-  build_and_test asan-ubsan "" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  build_and_test asan-ubsan "" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DTESSERA_SANITIZE=address,undefined -DTESSERA_BUILD_BENCH=OFF
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
   tbb_tsan=$("$root/scripts/tbb-tsan.sh" "$root/build-tests/tbb-tsan")
-  build_and_test tsan "-L threads" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  build_and_test tsan "-L threads" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DTESSERA_SANITIZE=thread -DTESSERA_BUILD_BENCH=OFF -DTESSERA_BUILD_APPS=OFF \
     -DTBB_DIR="$tbb_tsan/lib/cmake/TBB" -DCMAKE_BUILD_RPATH="$tbb_tsan/lib"
 fi

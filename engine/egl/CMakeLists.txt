@@ -5,7 +5,10 @@
 if(NOT TESSERA_BUILD_SHARED)
   return()
 endif()
-find_package(X11)
+# Xlib alone: FindX11 also looks for Fontconfig through pkg-config, which a
+# parent project that adds tessera may have disabled.
+find_path(TESSERA_XLIB_INCLUDE_DIR X11/Xlib.h)
+find_library(TESSERA_XLIB_LIBRARY X11)
 
 add_library(tessera_EGL SHARED config.cpp display.cpp state.cpp entry_points.cpp x11_window.cpp)
 set_target_properties(tessera_EGL PROPERTIES OUTPUT_NAME EGL VERSION 1.4.0 SOVERSION 1
@@ -17,9 +20,10 @@ target_compile_definitions(tessera_EGL PRIVATE EGL_NO_X11 TESSERA_VERSION="${PRO
   [[EGLAPI=__attribute__((visibility("default")))]])
 target_include_directories(tessera_EGL PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_EGL PUBLIC tessera_GLESv1_CM PRIVATE tessera_engine_shared ${CMAKE_DL_LIBS})
-if(X11_FOUND)
+if(TESSERA_XLIB_INCLUDE_DIR AND TESSERA_XLIB_LIBRARY)
   target_compile_definitions(tessera_EGL PRIVATE TESSERA_EGL_X11)
-  target_link_libraries(tessera_EGL PRIVATE X11::X11)
+  target_include_directories(tessera_EGL SYSTEM PRIVATE ${TESSERA_XLIB_INCLUDE_DIR})
+  target_link_libraries(tessera_EGL PRIVATE ${TESSERA_XLIB_LIBRARY})
 endif()
 tessera_warnings(tessera_EGL)
 add_library(tessera::EGL ALIAS tessera_EGL)
