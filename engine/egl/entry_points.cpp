@@ -62,7 +62,8 @@ EGLSurface new_surface(Display& display, const Config& config, Surface::Kind kin
     s->config = &config;
     s->width = width;
     s->height = height;
-    s->framebuffer = std::make_unique<tessera::Framebuffer>(std::max(width, 1), std::max(height, 1), config.depth > 0);
+    s->framebuffer = std::make_unique<tessera::Framebuffer>(std::max(width, 1), std::max(height, 1), config.depth > 0,
+                                                            tessera::PixelFormat::RGBA8, config.stencil > 0);
     return display.add_surface(std::move(s));
 }
 
@@ -78,7 +79,8 @@ void follow_window_size(Surface& s, Context* current) {
     int w = 0, h = 0;
     if (!x || !x->window_size(s.window, w, h) || (w == s.width && h == s.height) || w < 1 || h < 1) return;
     auto fb = std::make_unique<tessera::Framebuffer>(std::min(w, kMaxSurfaceSize), std::min(h, kMaxSurfaceSize),
-                                                     s.config->depth > 0);
+                                                     s.config->depth > 0, tessera::PixelFormat::RGBA8,
+                                                     s.config->stencil > 0);
     if (current) tessera::gles1::set_target(current->gl, fb.get());
     s.framebuffer = std::move(fb);
     s.width = s.framebuffer->width();

@@ -74,3 +74,4 @@ add_test(NAME gles_c.egl_tessera_values
   COMMAND egl_tessera_values ${CMAKE_CURRENT_BINARY_DIR}/runs/egl_tessera_values)
 set_tests_properties(gles_c.egl_tessera_values PROPERTIES LABELS "gles_c" TIMEOUT 120)
 gles_c_test(gl_common_profile)
+gles_c_test(gl_stencil)
