@@ -6,39 +6,8 @@
  * value, so the frame shows the whole stencil buffer. */
 #include "harness.h"
 
-#include <stddef.h>
-
 #define W 64
 #define H 48
-
-static void stencil_context(void) {
-    EGLDisplay display = tc_display();
-    const EGLint attributes[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                 EGL_DEPTH_SIZE, 16, EGL_STENCIL_SIZE, 8, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                 EGL_RENDERABLE_TYPE, EGL_OPENGL_ES_BIT, EGL_NONE};
-    EGLConfig configs[256];
-    EGLint count = 0;
-    tc_check(eglChooseConfig(display, attributes, configs, 256, &count), "eglChooseConfig");
-    EGLConfig config = NULL;
-    for (EGLint i = 0; i < count && !config; ++i) {
-        EGLint r, g, b, a, s;
-        eglGetConfigAttrib(display, configs[i], EGL_RED_SIZE, &r);
-        eglGetConfigAttrib(display, configs[i], EGL_GREEN_SIZE, &g);
-        eglGetConfigAttrib(display, configs[i], EGL_BLUE_SIZE, &b);
-        eglGetConfigAttrib(display, configs[i], EGL_ALPHA_SIZE, &a);
-        eglGetConfigAttrib(display, configs[i], EGL_STENCIL_SIZE, &s);
-        if (r == 8 && g == 8 && b == 8 && a == 8 && s == 8) config = configs[i];
-    }
-    tc_check(config != NULL, "no RGBA8888 config with an 8-bit stencil buffer (%d matched)", count);
-    const EGLint size[] = {EGL_WIDTH, W, EGL_HEIGHT, H, EGL_NONE};
-    EGLSurface surface = eglCreatePbufferSurface(display, config, size);
-    tc_check(surface != EGL_NO_SURFACE, "eglCreatePbufferSurface: 0x%04x", (unsigned)eglGetError());
-    tc_check(eglBindAPI(EGL_OPENGL_ES_API), "eglBindAPI");
-    const EGLint version[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, version);
-    tc_check(context != EGL_NO_CONTEXT, "eglCreateContext: 0x%04x", (unsigned)eglGetError());
-    tc_check(eglMakeCurrent(display, surface, surface, context), "eglMakeCurrent: 0x%04x", (unsigned)eglGetError());
-}
 
 static void quad(GLfloat x0, GLfloat y0, GLfloat x1, GLfloat y1, GLfloat z) {
     const GLfloat v[] = {x0, y0, z, x1, y0, z, x0, y1, z, x1, y1, z};
@@ -61,7 +30,8 @@ static void show_stencil_values(void) {
 
 int main(int argc, char** argv) {
     tc_begin(argc, argv);
-    stencil_context();
+    EGLDisplay display = tc_display();
+    tc_pbuffer_context_on(display, tc_rgba8_stencil_config(display, 16, 8), W, H);
     GLint bits = 0;
     glGetIntegerv(GL_STENCIL_BITS, &bits);
     tc_value("stencil bits", "%d", bits);

@@ -119,10 +119,12 @@ EGLDisplay tc_display(void) {
     return display;
 }
 
-EGLConfig tc_rgba8_config(EGLDisplay display, EGLint min_depth) {
+EGLConfig tc_rgba8_config(EGLDisplay display, EGLint min_depth) { return tc_rgba8_stencil_config(display, min_depth, 0); }
+
+EGLConfig tc_rgba8_stencil_config(EGLDisplay display, EGLint min_depth, EGLint min_stencil) {
     const EGLint attributes[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                 EGL_DEPTH_SIZE, min_depth, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                 EGL_RENDERABLE_TYPE, EGL_OPENGL_ES_BIT, EGL_NONE};
+                                 EGL_DEPTH_SIZE, min_depth, EGL_STENCIL_SIZE, min_stencil,
+                                 EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES_BIT, EGL_NONE};
     EGLConfig configs[256];
     EGLint count = 0;
     tc_check(eglChooseConfig(display, attributes, configs, 256, &count), "eglChooseConfig");
@@ -134,13 +136,16 @@ EGLConfig tc_rgba8_config(EGLDisplay display, EGLint min_depth) {
         eglGetConfigAttrib(display, configs[i], EGL_ALPHA_SIZE, &a);
         if (r == 8 && g == 8 && b == 8 && a == 8) return configs[i];
     }
-    tc_check(0, "no RGBA8888 config with a depth buffer of %d bits", min_depth);
+    tc_check(0, "no RGBA8888 config with a depth buffer of %d bits and a stencil buffer of %d", min_depth, min_stencil);
     return NULL;
 }
 
 void tc_pbuffer_context(int width, int height) {
     EGLDisplay display = tc_display();
-    EGLConfig config = tc_rgba8_config(display, 16);
+    tc_pbuffer_context_on(display, tc_rgba8_config(display, 16), width, height);
+}
+
+void tc_pbuffer_context_on(EGLDisplay display, EGLConfig config, int width, int height) {
     const EGLint size[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
     EGLSurface surface = eglCreatePbufferSurface(display, config, size);
     tc_check(surface != EGL_NO_SURFACE, "eglCreatePbufferSurface: 0x%04x", (unsigned)eglGetError());

@@ -56,8 +56,12 @@ void tc_frame(const char* name, int width, int height);
  * implementations: Mesa lists its 10-bit configs first). */
 EGLDisplay tc_display(void);
 EGLConfig tc_rgba8_config(EGLDisplay display, EGLint min_depth);
-/* A width x height pbuffer with a GL ES 1 context current on it. */
+/* The same with a stencil buffer of at least min_stencil bits. */
+EGLConfig tc_rgba8_stencil_config(EGLDisplay display, EGLint min_depth, EGLint min_stencil);
+/* A width x height pbuffer with a GL ES 1 context current on it: of the
+ * common config, or of `config`. */
 void tc_pbuffer_context(int width, int height);
+void tc_pbuffer_context_on(EGLDisplay display, EGLConfig config, int width, int height);
 
 #ifdef __cplusplus
 }
