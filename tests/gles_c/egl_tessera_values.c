@@ -18,17 +18,19 @@ int main(int argc, char** argv) {
     EGLDisplay d = tc_display();
     tc_check(strcmp(eglQueryString(d, EGL_VENDOR), "tessera") == 0, "vendor");
 
-    /* The four configs: RGBA8888 and RGB565, with and without 24-bit depth. */
+    /* The eight configs: RGBA8888 and RGB565, with and without 24-bit depth,
+     * with and without an 8-bit stencil buffer. */
     EGLConfig all[16];
     EGLint n = 0;
-    tc_check(eglGetConfigs(d, all, 16, &n) && n == 4, "%d configs", n);
+    tc_check(eglGetConfigs(d, all, 16, &n) && n == 8, "%d configs", n);
     int seen565 = 0, seen8888 = 0;
     for (EGLint i = 0; i < n; ++i) {
         const EGLint r = attrib(d, all[i], EGL_RED_SIZE), g = attrib(d, all[i], EGL_GREEN_SIZE),
                      b = attrib(d, all[i], EGL_BLUE_SIZE), a = attrib(d, all[i], EGL_ALPHA_SIZE);
         const EGLint depth = attrib(d, all[i], EGL_DEPTH_SIZE);
         tc_check(depth == 0 || depth == 24, "depth %d", depth);
-        tc_check(attrib(d, all[i], EGL_STENCIL_SIZE) == 0, "no stencil yet");
+        const EGLint stencil = attrib(d, all[i], EGL_STENCIL_SIZE);
+        tc_check(stencil == 0 || stencil == 8, "stencil %d", stencil);
         tc_check(attrib(d, all[i], EGL_SURFACE_TYPE) ==
                      (EGL_WINDOW_BIT | EGL_PBUFFER_BIT | EGL_SWAP_BEHAVIOR_PRESERVED_BIT), "surface types");
         tc_check(attrib(d, all[i], EGL_RENDERABLE_TYPE) == EGL_OPENGL_ES_BIT, "GL ES 1 only");
@@ -45,20 +47,25 @@ int main(int argc, char** argv) {
             tc_check(0, "unexpected config %d%d%d%d", r, g, b, a);
         }
     }
-    tc_check(seen565 == 2 && seen8888 == 2, "two of each");
+    tc_check(seen565 == 4 && seen8888 == 4, "four of each");
 
     /* Sorting: RGB565 asked, RGBA8888 first (more of the asked color bits);
-     * among equal colors the smaller depth first. */
+     * among equal colors the smaller depth first, then the smaller stencil. */
     const EGLint rgb565[] = {EGL_RED_SIZE, 5, EGL_GREEN_SIZE, 6, EGL_BLUE_SIZE, 5, EGL_NONE};
-    EGLConfig sorted[4];
-    tc_check(eglChooseConfig(d, rgb565, sorted, 4, &n) && n == 4, "four match");
-    tc_check(attrib(d, sorted[0], EGL_RED_SIZE) == 8 && attrib(d, sorted[0], EGL_DEPTH_SIZE) == 0, "first");
-    tc_check(attrib(d, sorted[1], EGL_RED_SIZE) == 8 && attrib(d, sorted[1], EGL_DEPTH_SIZE) == 24, "second");
-    tc_check(attrib(d, sorted[2], EGL_RED_SIZE) == 5 && attrib(d, sorted[2], EGL_DEPTH_SIZE) == 0, "third");
+    EGLConfig sorted[8];
+    tc_check(eglChooseConfig(d, rgb565, sorted, 8, &n) && n == 8, "eight match");
+    static const EGLint expected[8][3] = {{8, 0, 0}, {8, 0, 8}, {8, 24, 0}, {8, 24, 8},
+                                          {5, 0, 0}, {5, 0, 8}, {5, 24, 0}, {5, 24, 8}};
+    for (int i = 0; i < 8; ++i)
+        tc_check(attrib(d, sorted[i], EGL_RED_SIZE) == expected[i][0] &&
+                     attrib(d, sorted[i], EGL_DEPTH_SIZE) == expected[i][1] &&
+                     attrib(d, sorted[i], EGL_STENCIL_SIZE) == expected[i][2],
+                 "config %d in the sort order", i);
     /* Nothing asked about color: the smallest buffer first. */
     const EGLint depth_only[] = {EGL_DEPTH_SIZE, 1, EGL_NONE};
-    tc_check(eglChooseConfig(d, depth_only, sorted, 4, &n) && n == 2, "two with depth");
-    tc_check(attrib(d, sorted[0], EGL_BUFFER_SIZE) == 16, "RGB565 first when no color size is asked");
+    tc_check(eglChooseConfig(d, depth_only, sorted, 8, &n) && n == 4, "four with depth");
+    tc_check(attrib(d, sorted[0], EGL_BUFFER_SIZE) == 16 && attrib(d, sorted[0], EGL_STENCIL_SIZE) == 0,
+             "RGB565 without stencil first when no color size is asked");
 
     /* Not offered: other APIs, GL ES 2, pixmaps, texture binding, windows
      * without an X server. */
