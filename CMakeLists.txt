@@ -39,6 +39,11 @@ include(TesseraLibrary)
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=${TESSERA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TESSERA_SANITIZE})
+  # The C test programs (tests/gles_c, tests/programs) link tessera's C++
+  # libraries: clang's C driver would leave out the sanitizers' C++ runtime.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_link_options("$<$<LINK_LANGUAGE:C>:-fsanitize-link-c++-runtime>" "$<$<LINK_LANGUAGE:C>:-lstdc++>")
+  endif()
 endif()
 
 find_package(glm REQUIRED)
