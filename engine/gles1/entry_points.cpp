@@ -3,6 +3,7 @@
 // No C++ exception leaves them (a C caller cannot catch it): with_context
 // turns one into the context's error flag.
 #include "context.h"
+#include "saturate.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -322,10 +323,7 @@ void glGetFixedv(GLenum pname, GLfixed* data) {
         int count = 0;
         bool color = false;
         if (!c.query(pname, v, count, color)) return c.set_error(GL_INVALID_ENUM);
-        for (int i = 0; data && i < count; ++i) {
-            const double f = std::clamp(v[i] * 65536.0, -2147483648.0, 2147483647.0);
-            data[i] = GLfixed(f);
-        }
+        for (int i = 0; data && i < count; ++i) data[i] = tessera::gles1::saturate_to_int32(v[i] * 65536.0);
     });
 }
 void glGetPointerv(GLenum pname, void** params) { with_context([&](Context& c) { c.get_pointer(pname, params); }); }

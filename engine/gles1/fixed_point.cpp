@@ -6,6 +6,8 @@
 // the enum itself, not 16.16, as the specification says.
 #include <tessera/gles1.h>
 
+#include "saturate.h"
+
 #include <array>
 
 namespace {
@@ -22,13 +24,7 @@ std::array<GLfloat, N> from_fixed(const GLfixed* x) {
 
 // Float to 16.16, saturating (GL leaves out-of-range values undefined;
 // saturating keeps the sign and never overflows).
-GLfixed to_fixed(GLfloat f) {
-    const double v = double(f) * 65536.0;
-    if (!(v == v)) return 0;
-    if (v >= 2147483647.0) return 0x7FFFFFFF;
-    if (v <= -2147483648.0) return GLfixed(0x80000000u);
-    return GLfixed(v);
-}
+GLfixed to_fixed(GLfloat f) { return tessera::gles1::saturate_to_int32(double(f) * 65536.0); }
 
 // How many values a vector query or setter of `pname` takes (the x forms
 // convert that many).

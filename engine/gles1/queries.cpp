@@ -1,6 +1,7 @@
 // glGet*: every state variable of the OpenGL ES 1.1 state tables (6.2) and
 // of the extensions tessera lists, one switch that the typed queries share.
 #include "context.h"
+#include "saturate.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -65,9 +66,9 @@ void Context::get_integers(GLenum pname, GLint* out) {
     if (!query(pname, v.v, v.count, v.color)) return set_error(GL_INVALID_ENUM);
     for (int i = 0; out && i < v.count; ++i) {
         const double d = v.v[i];
-        if (v.color) out[i] = GLint(std::clamp(std::round(d * 2147483647.0), -2147483648.0, 2147483647.0));
-        else if (d > double(INT_MAX)) out[i] = GLint(std::uint32_t(d));  // masks: their bits
-        else out[i] = GLint(std::clamp(std::round(d), double(INT_MIN), double(INT_MAX)));
+        if (v.color) out[i] = saturate_to_int32(std::round(d * 2147483647.0));
+        else if (d > double(INT_MAX) && d <= 4294967295.0) out[i] = GLint(std::uint32_t(d));  // masks: their bits
+        else out[i] = saturate_to_int32(std::round(d));
     }
 }
 

@@ -14,7 +14,10 @@ if(XVFB_RUN)
   set(wrapper ${XVFB_RUN} -a -s "-screen 0 640x480x24")
   set(platform EGL_PLATFORM=x11)
 endif()
+# Mesa keeps allocations for the process's life (its drivers are unloaded
+# with them): in the ASan build, leak checks are for tessera's runs only.
 execute_process(COMMAND ${wrapper} ${CMAKE_COMMAND} -E env ${platform} LIBGL_ALWAYS_SOFTWARE=1
+                        "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0"
                         ${REFERENCE} ${WORK_DIR}/mesa RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the reference run on Mesa failed (${rc})")

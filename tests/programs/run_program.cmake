@@ -17,7 +17,9 @@ function(run_under_xvfb program out_dir)
   file(WRITE ${out_dir}/stdout.txt "${out}")
 endfunction()
 
-run_under_xvfb(${REFERENCE} ${WORK_DIR}/mesa LIBGL_ALWAYS_SOFTWARE=1)
+# Mesa keeps allocations for the process's life (its drivers are unloaded
+# with them): in the ASan build, leak checks are for tessera's runs only.
+run_under_xvfb(${REFERENCE} ${WORK_DIR}/mesa LIBGL_ALWAYS_SOFTWARE=1 "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0")
 if(ACTUAL_LIBRARY_PATH)
   run_under_xvfb(${ACTUAL} ${WORK_DIR}/tessera LD_LIBRARY_PATH=${ACTUAL_LIBRARY_PATH})
 else()
