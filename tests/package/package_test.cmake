@@ -56,11 +56,15 @@ endforeach()
 # 2. Every exported target, shared and static, in a consumer of its own
 #    (consumer/CMakeLists.txt names each component's program; these are
 #    their arguments before the output image).
-set(components engine scene gles1)
 set(args_engine "")
 set(args_scene ${SCENES_DIR}/default.json)
 set(args_gles1 "")
+set(args_egl "")
 foreach(linkage shared static)
+  set(components engine scene gles1)
+  if(linkage STREQUAL "shared")
+    list(APPEND components egl)  # libEGL.so.1 and libGLESv1_CM.so.1 are shared only
+  endif()
   set(dir ${WORK_DIR}/consumer-${linkage})
   string(REPLACE ";" "\\;" components_arg "${components}")  # one argument through ARGN
   configure_consumer(${dir} -DLINKAGE=${linkage} "-DCOMPONENTS=${components_arg}")
