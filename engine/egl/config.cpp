@@ -79,14 +79,13 @@ bool matches(const Config& config, const AttributeRule& rule, EGLint wanted) {
 
 }  // namespace
 
-std::vector<Config> make_configs(EGLint native_visual_id, EGLint native_visual_type, bool with_stencil) {
+std::vector<Config> make_configs(EGLint native_visual_id, EGLint native_visual_type) {
     struct ColorLayout { EGLint r, g, b, a; };
     constexpr std::array kColors{ColorLayout{8, 8, 8, 8}, ColorLayout{5, 6, 5, 0}};
     std::vector<Config> configs;
     for (const ColorLayout& color : kColors) {
         for (const EGLint depth : {0, 24}) {
             for (const EGLint stencil : {0, 8}) {
-                if (stencil != 0 && !with_stencil) continue;
                 Config c;
                 c.id = static_cast<EGLint>(configs.size()) + 1;
                 c.red = color.r;

@@ -23,9 +23,8 @@ struct Config {
 };
 
 // The configs of a display: RGBA8888 and RGB565, each with and without a
-// depth buffer, and with and without an 8-bit stencil buffer when
-// `with_stencil` (the engine's framebuffer has one).
-std::vector<Config> make_configs(EGLint native_visual_id, EGLint native_visual_type, bool with_stencil);
+// depth buffer and with and without an 8-bit stencil buffer.
+std::vector<Config> make_configs(EGLint native_visual_id, EGLint native_visual_type);
 
 // eglGetConfigAttrib: false for an attribute that is not a config attribute.
 bool config_attrib(const Config& config, EGLint attribute, EGLint* value);

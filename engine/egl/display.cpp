@@ -21,7 +21,7 @@ void Display::initialize() {
             visual_type = X11Connection::visual_type();
         }
     }
-    configs_ = make_configs(visual_id, visual_type, /*with_stencil=*/true);
+    configs_ = make_configs(visual_id, visual_type);
 }
 
 void Display::terminate() {
